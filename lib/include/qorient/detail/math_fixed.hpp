@@ -1,0 +1,401 @@
+// Math functions for qorient::fixed, in integer arithmetic only (no float, no libm, no implementation-defined
+// behaviour): the results are bit-identical on every target. Included by <qorient/math.hpp>.
+//
+// Worst errors below are measured over every raw input of the 16-bit formats and dense grids plus edge values of
+// the 32-bit ones, against a long double reference (tests/lib/math_fixed_test.cpp; docs/accuracy.md, made by
+// qorient_accuracy).
+#ifndef QORIENT_DETAIL_MATH_FIXED_HPP
+#define QORIENT_DETAIL_MATH_FIXED_HPP
+
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include <qorient/fixed.hpp>
+#include <qorient/scalar.hpp>
+
+namespace qorient {
+namespace detail {
+
+using u64 = std::uint64_t;
+using i64 = std::int64_t;
+
+// floor(sqrt(n)) by the digit-by-digit method; *rem receives n - result^2.
+constexpr u64 isqrt_floor(u64 n, u64* rem) noexcept {
+  u64 res = 0;
+  u64 bit = u64(1) << 62;
+  while (bit > n) bit >>= 2;
+  while (bit != 0) {
+    if (n >= res + bit) {
+      n -= res + bit;
+      res = (res >> 1) + bit;
+    } else {
+      res >>= 1;
+    }
+    bit >>= 2;
+  }
+  *rem = n;
+  return res;
+}
+
+// sqrt(n) rounded to nearest: n = s^2 + r rounds up exactly when r > s.
+constexpr u64 isqrt_round(u64 n) noexcept {
+  u64 rem = 0;
+  const u64 s = isqrt_floor(n, &rem);
+  return rem > s ? s + 1 : s;
+}
+
+// Unsigned 128-bit value as two halves, for the exact comparisons of rsqrt.
+struct u128 {
+  u64 hi;
+  u64 lo;
+};
+constexpr u128 mul_wide(u64 a, u64 b) noexcept {
+  const u64 a0 = a & 0xffffffffu, a1 = a >> 32, b0 = b & 0xffffffffu, b1 = b >> 32;
+  const u64 p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
+  const u64 mid = (p00 >> 32) + (p01 & 0xffffffffu) + (p10 & 0xffffffffu);
+  return u128{p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32), (mid << 32) | (p00 & 0xffffffffu)};
+}
+// a * b for a < 2^128 / b (the caller guarantees no overflow).
+constexpr u128 mul_wide(u128 a, u64 b) noexcept {
+  const u128 lo = mul_wide(a.lo, b);
+  return u128{lo.hi + a.hi * b, lo.lo};
+}
+constexpr bool less_equal(u128 a, u128 b) noexcept { return a.hi < b.hi || (a.hi == b.hi && a.lo <= b.lo); }
+constexpr u128 pow2_wide(unsigned e) noexcept {
+  return e >= 64 ? u128{u64(1) << (e - 64), 0} : u128{0, u64(1) << e};
+}
+
+constexpr unsigned leading_zeros(u64 v) noexcept {
+  unsigned n = 0;
+  if (v == 0) return 64;
+  while ((v & (u64(1) << 63)) == 0) {
+    v <<= 1;
+    ++n;
+  }
+  return n;
+}
+
+// round(v / 2^(from - to)) saturated to Storage: v is a Q<from> value.
+template <typename S>
+constexpr S narrow_q(i64 v, unsigned from, unsigned to) noexcept {
+  return saturate<S>(round_shift(v, from - to));
+}
+
+constexpr i64 k_half_pi_q62 = i64(0x6487ed5110b4611aULL);
+constexpr i64 k_pi_q61 = i64(0x6487ed5110b4611aULL);
+constexpr i64 k_two_over_pi_q32 = 2734261102;
+// atan(k/16) for k = 0..16, Q61, rounded to nearest (computed with exact rational series).
+constexpr i64 k_atan_table_q61[17] = {
+    0x0,
+    0x1ff55bb72cfde9c,
+    0x3fab7535585edb9,
+    0x5ee5ed2f396c08a,
+    0x7d6dd7e4b203759,
+    0x9b13b9b83f5e5e7,
+    0xb7b0ca0f26f7847,
+    0xd327761e611fe5b,
+    0xed63382b0dda7b4,
+    0x10657e94db30cfc5,
+    0x11e00babdefeb3f3,
+    0x1345f01cce37bb44,
+    0x14978fa3269ee125,
+    0x15d58987169b1810,
+    0x1700a7c5784633ce,
+    0x1819d0b7158a4cc8,
+    0x1921fb54442d1847,
+};
+
+struct sincos_q62 {
+  i64 sin;
+  i64 cos;
+};
+
+// sin and cos of x_raw * 2^-frac (|x_raw| < 2^31), both Q62, absolute error below 2^-32.
+// Cody-Waite style reduction by pi/2 with a Q62 constant, done modulo 2^64 (the reduced value is small, so the
+// wrap-around cancels exactly); Taylor polynomials on [-pi/4, pi/4] (truncation < 2^-40) in Q32 Horner form.
+constexpr sincos_q62 sincos_core(i64 x_raw, unsigned frac) noexcept {
+  // k = round(x * 2/pi), computed on |x| so that the reduction of -x mirrors that of x bit for bit; the two-step
+  // rounding may put k off by one at a quadrant boundary, which only moves r a hair outside [-pi/4, pi/4], still
+  // inside the polynomials' accurate range.
+  const u64 kp_abs = ((uabs(x_raw) * static_cast<u64>(k_two_over_pi_q32) >> frac) + (u64(1) << 31)) >> 32;
+  const i64 k = x_raw < 0 ? -static_cast<i64>(kp_abs) : static_cast<i64>(kp_abs);
+  const u64 xr = static_cast<u64>(x_raw) << (62 - frac);
+  const u64 kp = static_cast<u64>(k) * static_cast<u64>(k_half_pi_q62);
+  const i64 r = to_signed(xr - kp);
+  const bool neg = r < 0;
+  const u64 a62 = neg ? u64(0) - static_cast<u64>(r) : static_cast<u64>(r);
+  const u64 a = (a62 + (u64(1) << 29)) >> 30;  // Q32, < 0.8 * 2^32
+  const u64 z = (a * a + (u64(1) << 31)) >> 32;  // a^2, Q32
+  auto step = [z](u64 c, u64 h) { return c - ((z * h + (u64(1) << 31)) >> 32); };
+  // 1/3!, 1/5!, ... 1/13! and 1/2!, 1/4!, ... 1/14! in Q32 (rounded).
+  u64 hs = 1;                       // 1/13!  (0.69 LSB)
+  hs = step(108, hs);               // 1/11!
+  hs = step(11836, hs);             // 1/9!
+  hs = step(852176, hs);            // 1/7!
+  hs = step(35791394, hs);          // 1/5!
+  hs = step(715827883, hs);         // 1/3!
+  u64 hc = 0;                       // 1/14!
+  hc = step(9, hc);                 // 1/12!
+  hc = step(1184, hc);              // 1/10!
+  hc = step(106522, hc);            // 1/8!
+  hc = step(5965232, hc);           // 1/6!
+  hc = step(178956971, hc);         // 1/4!
+  hc = step(u64(1) << 31, hc);      // 1/2!
+  const u64 a3 = (a * z + (u64(1) << 31)) >> 32;
+  const u64 sin_corr = (a3 * hs + (u64(1) << 31)) >> 32;
+  const u64 cos_corr = (z * hc + (u64(1) << 31)) >> 32;
+  const i64 s_abs = static_cast<i64>(a62 - (sin_corr << 30));
+  const i64 s = neg ? -s_abs : s_abs;
+  const i64 c = static_cast<i64>((u64(1) << 62) - (cos_corr << 30));
+  const i64 quadrant = ((k % 4) + 4) % 4;
+  switch (quadrant) {
+    case 0: return {s, c};
+    case 1: return {c, -s};
+    case 2: return {-s, -c};
+    default: return {-c, s};
+  }
+}
+
+// atan(ay / ax) for 0 <= ay, ax <= 2^32 (not both 0), Q61, in [0, pi/2], absolute error below 2^-32.
+// Octant reduction, then atan(t) = atan(k/16) + atan(d) with d = (16 ay - k ax) / (16 ax + k ay) computed exactly
+// as one rounded division (|d| <= 1/32), and atan(d) = d - d^3/3 + d^5/5 (truncation < 2^-37).
+constexpr i64 atan2_core(u64 ay, u64 ax) noexcept {
+  const bool swap = ay > ax;
+  if (swap) {
+    const u64 t = ay;
+    ay = ax;
+    ax = t;
+  }
+  if (ay == 0) return swap ? k_pi_q61 / 2 : 0;  // k_pi_q61 is even: pi/2 in Q61 exactly as rounded
+  const u64 k = (16 * ay + ax / 2) / ax;           // nearest k/16 to ay/ax, 0..16
+  const u64 den = 16 * ax + k * ay;
+  const bool dneg = k * ax > 16 * ay;
+  const u64 num = dneg ? k * ax - 16 * ay : 16 * ay - k * ax;  // <= ax/2 + 16
+  // d in Q32: num / den <= 1/32 + tiny; shift num so that the quotient keeps 32 fraction bits without overflow.
+  const unsigned lz = leading_zeros(num);
+  const unsigned sh = lz >= 33 ? 32 : lz - 1;
+  u64 d = ((num << sh) + den / 2) / den;
+  d = sh == 32 ? d : d << (32 - sh);
+  const u64 d2 = (d * d + (u64(1) << 31)) >> 32;
+  const u64 h = 1431655765u - ((d2 * 858993459u + (u64(1) << 31)) >> 32);  // 1/3 - d^2/5, Q32
+  const u64 corr = (((d * d2 + (u64(1) << 31)) >> 32) * h + (u64(1) << 31)) >> 32;
+  const i64 at_d = static_cast<i64>(d - corr) * (i64(1) << 29);  // Q61
+  i64 a = k_atan_table_q61[k] + (dneg ? -at_d : at_d);
+  if (swap) a = k_pi_q61 / 2 - a;
+  return a;
+}
+
+template <typename T>
+struct fixed_info;
+template <typename S, typename I, unsigned F>
+struct fixed_info<fixed<S, I, F>> {
+  using storage = S;
+  static constexpr unsigned frac = F;
+};
+
+}  // namespace detail
+
+// sqrt(x) correctly rounded (<= 0.5 LSB, measured: exact rounding over all inputs tested). Digit-by-digit integer
+// square root of raw * 2^F. x <= 0 gives 0 (defined result for negative input). Never saturates except q1_31's
+// sqrt of values within 2^-32 of 1, which clamp to max().
+template <typename S, typename I, unsigned F>
+constexpr fixed<S, I, F> sqrt(fixed<S, I, F> x) noexcept {
+  using T = fixed<S, I, F>;
+  if (x.raw() <= 0) return T();
+  const detail::u64 n = static_cast<detail::u64>(x.raw()) << F;
+  return T::from_raw(detail::saturate<S>(static_cast<detail::i64>(detail::isqrt_round(n))));
+}
+
+// 1 / sqrt(x) correctly rounded (<= 0.5 LSB): an integer estimate fixed up by exact 128-bit comparisons of
+// (2r +- 1)^2 * x against 2^(3F+2). x <= 0 gives max(); results above max() saturate to max().
+template <typename S, typename I, unsigned F>
+constexpr fixed<S, I, F> rsqrt(fixed<S, I, F> x) noexcept {
+  using T = fixed<S, I, F>;
+  using detail::u64;
+  if (x.raw() <= 0) return T::max_value();
+  unsigned e = 3 * F;
+  u64 r_in = static_cast<u64>(x.raw());
+  if (e % 2 != 0) {
+    ++e;
+    r_in *= 2;
+  }
+  // t = 2^(e/2) / sqrt(r_in); estimate it from sqrt(r_in * 2^m), m even, r_in * 2^m in [2^60, 2^62).
+  const unsigned lz = detail::leading_zeros(r_in);
+  const unsigned m = lz >= 2 ? ((lz - 2) & ~1u) : 0;
+  u64 rem = 0;
+  const u64 s = detail::isqrt_floor(r_in << m, &rem);
+  const unsigned xexp = e / 2 + m / 2;
+  const u64 limit = static_cast<u64>(std::numeric_limits<S>::max());
+  if (xexp >= 63) return T::max_value();
+  u64 r = (u64(1) << xexp) / s;
+  if (r > limit + 2) return T::max_value();
+  const detail::u128 target = detail::pow2_wide(e + 2);
+  for (int i = 0; i < 8 && detail::less_equal(detail::mul_wide(detail::mul_wide(2 * r + 1, 2 * r + 1), r_in), target);
+       ++i)
+    ++r;
+  for (int i = 0; i < 8 && r > 0 &&
+                  !detail::less_equal(detail::mul_wide(detail::mul_wide(2 * r - 1, 2 * r - 1), r_in), target);
+       ++i)
+    --r;
+  return T::from_raw(r > limit ? std::numeric_limits<S>::max() : static_cast<S>(r));
+}
+
+// sincos_as<Out>(x): sin and cos of the fixed angle x (radians, any value of its format) in the fixed format Out.
+// Error <= 1 LSB of Out for Out with up to 30 fraction bits, <= 2 LSB for 31 (measured worst: docs/accuracy.md).
+// Results of magnitude 1 saturate to max() in formats without 1.0 (q1_15, q1_31).
+template <typename Out, typename S, typename I, unsigned F>
+constexpr sin_cos<Out> sincos_as(fixed<S, I, F> x) noexcept {
+  static_assert(is_fixed<Out>::value, "qorient::sincos_as: a fixed angle gives a fixed result");
+  using OS = typename detail::fixed_info<Out>::storage;
+  constexpr unsigned of = detail::fixed_info<Out>::frac;
+  const detail::sincos_q62 sc = detail::sincos_core(static_cast<detail::i64>(x.raw()), F);
+  return {Out::from_raw(detail::narrow_q<OS>(sc.sin, 62, of)), Out::from_raw(detail::narrow_q<OS>(sc.cos, 62, of))};
+}
+template <typename Out, typename S, typename I, unsigned F>
+constexpr Out sin_as(fixed<S, I, F> x) noexcept {
+  return sincos_as<Out>(x).sin;
+}
+template <typename Out, typename S, typename I, unsigned F>
+constexpr Out cos_as(fixed<S, I, F> x) noexcept {
+  return sincos_as<Out>(x).cos;
+}
+
+// sin, cos, sincos in the input's own format (as <cmath>): whole input range, error as sincos_as.
+template <typename S, typename I, unsigned F>
+constexpr sin_cos<fixed<S, I, F>> sincos(fixed<S, I, F> x) noexcept {
+  return sincos_as<fixed<S, I, F>>(x);
+}
+template <typename S, typename I, unsigned F>
+constexpr fixed<S, I, F> sin(fixed<S, I, F> x) noexcept {
+  return sincos_as<fixed<S, I, F>>(x).sin;
+}
+template <typename S, typename I, unsigned F>
+constexpr fixed<S, I, F> cos(fixed<S, I, F> x) noexcept {
+  return sincos_as<fixed<S, I, F>>(x).cos;
+}
+
+// atan2(y, x) in (-pi, pi], as the angle type of the format (angle_t: q3_29 for q2_30, q16_16 for itself ...),
+// error <= 1 LSB of that type. atan2(0, 0) == 0; atan2(0, x < 0) == pi (fixed point has no -0).
+template <typename S, typename I, unsigned F>
+constexpr angle_t<fixed<S, I, F>> atan2(fixed<S, I, F> y, fixed<S, I, F> x) noexcept {
+  using A = angle_t<fixed<S, I, F>>;
+  using AS = typename detail::fixed_info<A>::storage;
+  constexpr unsigned af = detail::fixed_info<A>::frac;
+  if (y.raw() == 0 && x.raw() >= 0) return A();
+  const detail::u64 ay = detail::uabs(static_cast<detail::i64>(y.raw()));
+  const detail::u64 ax = detail::uabs(static_cast<detail::i64>(x.raw()));
+  detail::i64 a = detail::atan2_core(ay, ax);
+  if (x.raw() < 0) a = detail::k_pi_q61 - a;
+  if (y.raw() < 0) a = -a;
+  return A::from_raw(detail::narrow_q<AS>(a, 61, af));
+}
+
+namespace detail {
+// Q31 magnitudes of x and sqrt(1 - x^2) for |x| <= 1 (x clamped), exact x and correctly rounded root.
+template <typename S, typename I, unsigned F>
+constexpr void unit_leg(fixed<S, I, F> x, u64* ax, u64* root, bool* neg) noexcept {
+  const i64 one = i64(1) << F;
+  i64 v = x.raw();
+  if (v > one) v = one;
+  if (v < -one) v = -one;
+  *neg = v < 0;
+  *ax = uabs(v) << (31 - F);
+  *root = isqrt_round((u64(1) << 62) - *ax * *ax);
+}
+}  // namespace detail
+
+// asin(x) in [-pi/2, pi/2] as angle_t, error <= 1 LSB of angle_t; |x| > 1 clamps (asin(1.5) == pi/2).
+// Computed as atan2(x, sqrt(1 - x^2)) with both legs in Q31.
+template <typename S, typename I, unsigned F>
+constexpr angle_t<fixed<S, I, F>> asin(fixed<S, I, F> x) noexcept {
+  using A = angle_t<fixed<S, I, F>>;
+  using AS = typename detail::fixed_info<A>::storage;
+  detail::u64 ax = 0, root = 0;
+  bool neg = false;
+  detail::unit_leg(x, &ax, &root, &neg);
+  if (ax == 0) return A();
+  const detail::i64 a = detail::atan2_core(ax, root);
+  return A::from_raw(detail::narrow_q<AS>(neg ? -a : a, 61, detail::fixed_info<A>::frac));
+}
+
+// acos(x) in [0, pi] as angle_t, error <= 1 LSB of angle_t; |x| > 1 clamps (acos(1.5) == 0, acos(-1.5) == pi).
+template <typename S, typename I, unsigned F>
+constexpr angle_t<fixed<S, I, F>> acos(fixed<S, I, F> x) noexcept {
+  using A = angle_t<fixed<S, I, F>>;
+  using AS = typename detail::fixed_info<A>::storage;
+  detail::u64 ax = 0, root = 0;
+  bool neg = false;
+  detail::unit_leg(x, &ax, &root, &neg);
+  detail::i64 a = detail::atan2_core(root, ax);
+  if (neg) a = detail::k_pi_q61 - a;
+  return A::from_raw(detail::narrow_q<AS>(a, 61, detail::fixed_info<A>::frac));
+}
+
+// abs saturates: abs(lowest()) == max().
+template <typename S, typename I, unsigned F>
+constexpr fixed<S, I, F> abs(fixed<S, I, F> x) noexcept {
+  return x.raw() < 0 ? -x : x;
+}
+template <typename S, typename I, unsigned F>
+constexpr fixed<S, I, F> min(fixed<S, I, F> a, fixed<S, I, F> b) noexcept {
+  return b < a ? b : a;
+}
+template <typename S, typename I, unsigned F>
+constexpr fixed<S, I, F> max(fixed<S, I, F> a, fixed<S, I, F> b) noexcept {
+  return a < b ? b : a;
+}
+// clamp(x, lo, hi) for lo <= hi; with lo > hi the result is lo.
+template <typename S, typename I, unsigned F>
+constexpr fixed<S, I, F> clamp(fixed<S, I, F> x, fixed<S, I, F> lo, fixed<S, I, F> hi) noexcept {
+  return x < lo ? lo : hi < x ? (hi < lo ? lo : hi) : x;
+}
+// |mag| with the sign of sgn (zero counts as positive: fixed point has no -0); saturates like abs.
+template <typename S, typename I, unsigned F>
+constexpr fixed<S, I, F> copysign(fixed<S, I, F> mag, fixed<S, I, F> sgn) noexcept {
+  const fixed<S, I, F> m = abs(mag);
+  return sgn.raw() < 0 ? -m : m;
+}
+template <typename S, typename I, unsigned F>
+constexpr bool isnan(fixed<S, I, F>) noexcept {
+  return false;
+}
+template <typename S, typename I, unsigned F>
+constexpr bool isinf(fixed<S, I, F>) noexcept {
+  return false;
+}
+template <typename S, typename I, unsigned F>
+constexpr bool isfinite(fixed<S, I, F>) noexcept {
+  return true;
+}
+
+// sum_products(a0, b0, a1, b1, ...) = a0*b0 + a1*b1 + ...: accumulated exactly in 64 bits and rounded once
+// (<= 0.5 LSB), saturated; for the 4-term sums of quaternion products. The accumulation itself saturates if the
+// exact sum would leave the 64-bit range (impossible for up to 4 terms of 32-bit values with |v| <= 2).
+template <typename S, typename I, unsigned F, typename... Rest>
+constexpr fixed<S, I, F> sum_products(fixed<S, I, F> a, fixed<S, I, F> b, Rest... rest) noexcept {
+  static_assert(sizeof...(Rest) % 2 == 0, "qorient::sum_products takes pairs");
+  detail::i64 acc = 0;
+  bool over = false;
+  const fixed<S, I, F> v[] = {a, b, rest...};
+  for (unsigned i = 0; i < sizeof(v) / sizeof(v[0]); i += 2) {
+    const detail::i64 p = static_cast<detail::i64>(v[i].raw()) * static_cast<detail::i64>(v[i + 1].raw());
+    if ((p > 0 && acc > std::numeric_limits<detail::i64>::max() - p) ||
+        (p < 0 && acc < std::numeric_limits<detail::i64>::lowest() - p)) {
+      over = true;
+      acc = p > 0 ? std::numeric_limits<detail::i64>::max() : std::numeric_limits<detail::i64>::lowest();
+      continue;
+    }
+    if (!over) acc += p;
+  }
+  if (over) return acc > 0 ? fixed<S, I, F>::max_value() : fixed<S, I, F>::lowest_value();
+  if (F == 0) return fixed<S, I, F>::from_raw(detail::saturate<S>(acc));
+  const detail::i64 half = detail::i64(1) << (F == 0 ? 0 : F - 1);
+  if (acc > std::numeric_limits<detail::i64>::max() - half || acc < std::numeric_limits<detail::i64>::lowest() + half)
+    return acc > 0 ? fixed<S, I, F>::max_value() : fixed<S, I, F>::lowest_value();
+  return fixed<S, I, F>::from_raw(detail::saturate<S>(detail::round_shift(acc, F)));
+}
+
+}  // namespace qorient
+
+#endif

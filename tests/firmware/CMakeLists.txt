@@ -1,0 +1,58 @@
+# Firmware self-tests. On the host: the same sources built natively (they print the golden digests and must
+# match them). In a cross build (toolchain/arm-*.cmake): images linked with -nostdlib and libgcc only, checked for
+# forbidden symbols and run under qemu-system-arm with semihosting (exit status = test result).
+set(fw_dir ${CMAKE_CURRENT_SOURCE_DIR})
+
+if(NOT QORIENT_FIRMWARE)
+  add_executable(qorient_fw_math_host math_selftest.cpp)
+  target_link_libraries(qorient_fw_math_host PRIVATE qorient::qorient)
+  target_compile_options(qorient_fw_math_host PRIVATE ${QORIENT_WARNINGS})
+  add_test(NAME fw_math_host COMMAND qorient_fw_math_host)
+  set_tests_properties(fw_math_host PROPERTIES LABELS "firmware" FAIL_REGULAR_EXPRESSION "MISMATCH|FAIL")
+  return()
+endif()
+
+# Which board QEMU runs the image on, from the CPU the toolchain file selected.
+if(QORIENT_CPU_FLAGS MATCHES "cortex-m0")
+  set(fw_target m0plus)
+  set(fw_machine microbit)  # Cortex-M0 (QEMU has no M0+; same ISA); faults on unaligned word access
+  set(fw_ld ${fw_dir}/microbit.ld)
+elseif(QORIENT_CPU_FLAGS MATCHES "cortex-m4")
+  set(fw_target m4f)
+  set(fw_machine mps2-an386)
+  set(fw_ld ${fw_dir}/mps2.ld)
+elseif(QORIENT_CPU_FLAGS MATCHES "cortex-m7")
+  set(fw_target m7)
+  set(fw_machine mps2-an500)
+  set(fw_ld ${fw_dir}/mps2.ld)
+else()
+  message(FATAL_ERROR "tests/firmware: unknown CPU in QORIENT_CPU_FLAGS='${QORIENT_CPU_FLAGS}'")
+endif()
+
+find_program(QORIENT_ARM_NM NAMES arm-none-eabi-nm REQUIRED)
+find_program(QORIENT_QEMU_ARM NAMES qemu-system-arm)
+
+add_library(qorient_fw_runtime STATIC startup.c memfuncs.c)
+target_compile_options(qorient_fw_runtime PRIVATE -fno-tree-loop-distribute-patterns -O2)
+
+# qorient_add_firmware(<name> <sources...>): an image for this target, its symbol check and its QEMU run.
+function(qorient_add_firmware name)
+  add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES SUFFIX ".elf")
+  target_compile_definitions(${name} PRIVATE QORIENT_FW_TARGET=1)
+  target_include_directories(${name} PRIVATE ${fw_dir})
+  target_compile_options(${name} PRIVATE ${QORIENT_WARNINGS} -fstack-usage)
+  target_link_libraries(${name} PRIVATE qorient::qorient qorient_fw_runtime -lgcc)
+  target_link_options(${name} PRIVATE -T${fw_ld} -Wl,--gc-sections -Wl,-Map=${name}.map)
+  set_target_properties(${name} PROPERTIES LINK_DEPENDS ${fw_ld})
+  add_test(NAME ${name}_symbols COMMAND ${fw_dir}/check-symbols.sh ${QORIENT_ARM_NM} $<TARGET_FILE:${name}>)
+  set_tests_properties(${name}_symbols PROPERTIES LABELS "freestanding;firmware")
+  if(QORIENT_QEMU_ARM)
+    add_test(NAME ${name}_qemu COMMAND ${QORIENT_QEMU_ARM} -M ${fw_machine} -nographic -monitor none -serial none
+      -semihosting-config enable=on,target=native -kernel $<TARGET_FILE:${name}>)
+    set_tests_properties(${name}_qemu PROPERTIES LABELS "firmware" TIMEOUT 300
+      PASS_REGULAR_EXPRESSION " 0 failed" FAIL_REGULAR_EXPRESSION "MISMATCH|FAIL")
+  endif()
+endfunction()
+
+qorient_add_firmware(fw_math_${fw_target} math_selftest.cpp)
