@@ -5,8 +5,8 @@ namespace qorient_golden {
 constexpr std::uint64_t q1_15 = 0x7c38d6a55e992d66ull;
 constexpr std::uint64_t q2_14 = 0x9a86b4d778cd99a6ull;
 constexpr std::uint64_t q3_13 = 0x7a02c82372163dfbull;
-constexpr std::uint64_t q1_31 = 0x88791e3ba155379full;
-constexpr std::uint64_t q2_30 = 0x5de1a0cbf9cd763cull;
-constexpr std::uint64_t q3_29 = 0x3a3be02747ee5ce7ull;
+constexpr std::uint64_t q1_31 = 0x725a639aa45b08ecull;
+constexpr std::uint64_t q2_30 = 0xc15293aeba1b8b9dull;
+constexpr std::uint64_t q3_29 = 0xb98d132caeda05b0ull;
 constexpr std::uint64_t q16_16 = 0x0bac591970266214ull;
 }

@@ -20,18 +20,47 @@ namespace detail {
 using u64 = std::uint64_t;
 using i64 = std::int64_t;
 
-// floor(sqrt(n)) by the digit-by-digit method; *rem receives n - result^2.
+constexpr unsigned leading_zeros(u64 v) noexcept {
+  unsigned n = 0;
+  if (v == 0) return 64;
+  if ((v >> 32) == 0) {
+    n += 32;
+    v <<= 32;
+  }
+  if ((v >> 48) == 0) {
+    n += 16;
+    v <<= 16;
+  }
+  if ((v >> 56) == 0) {
+    n += 8;
+    v <<= 8;
+  }
+  if ((v >> 60) == 0) {
+    n += 4;
+    v <<= 4;
+  }
+  if ((v >> 62) == 0) {
+    n += 2;
+    v <<= 2;
+  }
+  if ((v >> 63) == 0) n += 1;
+  return n;
+}
+
+// floor(sqrt(n)) by the digit-by-digit method (branch-free steps, one per result bit); *rem receives
+// n - result^2.
 constexpr u64 isqrt_floor(u64 n, u64* rem) noexcept {
   u64 res = 0;
-  u64 bit = u64(1) << 62;
-  while (bit > n) bit >>= 2;
+  if (n == 0) {
+    *rem = 0;
+    return 0;
+  }
+  u64 bit = u64(1) << ((63 - leading_zeros(n)) & ~1u);
   while (bit != 0) {
-    if (n >= res + bit) {
-      n -= res + bit;
-      res = (res >> 1) + bit;
-    } else {
-      res >>= 1;
-    }
+    const u64 t = res + bit;
+    const u64 ge = u64(0) - u64(n >= t);  // all ones when n >= t
+    n -= t & ge;
+    res = (res >> 1) + (bit & ge);
     bit >>= 2;
   }
   *rem = n;
@@ -66,16 +95,6 @@ constexpr u128 pow2_wide(unsigned e) noexcept {
   return e >= 64 ? u128{u64(1) << (e - 64), 0} : u128{0, u64(1) << e};
 }
 
-constexpr unsigned leading_zeros(u64 v) noexcept {
-  unsigned n = 0;
-  if (v == 0) return 64;
-  while ((v & (u64(1) << 63)) == 0) {
-    v <<= 1;
-    ++n;
-  }
-  return n;
-}
-
 // round(v / 2^(from - to)) saturated to Storage: v is a Q<from> value.
 template <typename S>
 constexpr S narrow_q(i64 v, unsigned from, unsigned to) noexcept {
@@ -85,7 +104,8 @@ constexpr S narrow_q(i64 v, unsigned from, unsigned to) noexcept {
 constexpr i64 k_half_pi_q62 = i64(0x6487ed5110b4611aULL);
 constexpr i64 k_pi_q61 = i64(0x6487ed5110b4611aULL);
 constexpr i64 k_two_over_pi_q32 = 2734261102;
-// atan(k/16) for k = 0..16, Q61, rounded to nearest (computed with exact rational series).
+// atan(k/16) for k = 0..16 in Q61, and the Taylor coefficients of atan(k/16 + h) in h (c1..c6, Q32), all rounded
+// to nearest from exact rational series.
 constexpr i64 k_atan_table_q61[17] = {
     0x0,
     0x1ff55bb72cfde9c,
@@ -104,6 +124,25 @@ constexpr i64 k_atan_table_q61[17] = {
     0x1700a7c5784633ce,
     0x1819d0b7158a4cc8,
     0x1921fb54442d1847,
+};
+constexpr i64 k_atan_taylor_q32[17][6] = {
+    {4294967296, 0, -1431655765, 0, 858993459, 0},
+    {4278255361, -266350528, -1398426639, 263249443, 809568661, -258818687},
+    {4228890876, -520478877, -1302531754, 496703156, 671683369, -463822250},
+    {4149100482, -751535182, -1154559709, 676697367, 473094391, -578631076},
+    {4042322161, -951134626, -969784325, 789869586, 250280245, -593753562},
+    {3912852768, -1113979436, -765381838, 834288926, 38340454, -524901675},
+    {3765450780, -1237956421, -557739879, 817715632, -136754368, -403000350},
+    {3604956157, -1323787179, -360450404, 754099760, -261539328, -261898419},
+    {3435973837, -1374389535, -183251938, 659706977, -334251535, -129009364},
+    {3262645780, -1394127574, -31869275, 549946863, -361461830, -21088305},
+    {3088515808, -1388096993, 91500026, 437405642, -354017552, 55489094},
+    {2916476466, -1361538085, 187360598, 331070761, -323628950, 101932137},
+    {2748779069, -1319413953, 258018729, 236438980, -280664329, 123650831},
+    {2587086183, -1266150414, 306778888, 156122918, -233126928, 127464369},
+    {2432547849, -1205510438, 337319398, 90632784, -186493472, 119814678},
+    {2285886960, -1140567298, 353262332, 39123025, -144042278, 105904189},
+    {2147483648, -1073741824, 357913941, 0, -107374182, 89478485},
 };
 
 struct sincos_q62 {
@@ -157,9 +196,9 @@ constexpr sincos_q62 sincos_core(i64 x_raw, unsigned frac) noexcept {
   }
 }
 
-// atan(ay / ax) for 0 <= ay, ax <= 2^32 (not both 0), Q61, in [0, pi/2], absolute error below 2^-32.
-// Octant reduction, then atan(t) = atan(k/16) + atan(d) with d = (16 ay - k ax) / (16 ax + k ay) computed exactly
-// as one rounded division (|d| <= 1/32), and atan(d) = d - d^3/3 + d^5/5 (truncation < 2^-37).
+// atan(ay / ax) for 0 <= ay, ax <= 2^31 (not both 0), Q61, in [0, pi/2], absolute error below 2^-32.
+// Octant reduction, one rounded division t = ay / ax (Q32, t <= 1), then atan(t) = atan(k/16) + P_k(h) with k/16
+// the nearest sixteenth, |h| <= 1/32 and P_k the degree-6 Taylor polynomial at k/16 (truncation < 2^-35).
 constexpr i64 atan2_core(u64 ay, u64 ax) noexcept {
   const bool swap = ay > ax;
   if (swap) {
@@ -168,20 +207,17 @@ constexpr i64 atan2_core(u64 ay, u64 ax) noexcept {
     ax = t;
   }
   if (ay == 0) return swap ? k_pi_q61 / 2 : 0;  // k_pi_q61 is even: pi/2 in Q61 exactly as rounded
-  const u64 k = (16 * ay + ax / 2) / ax;           // nearest k/16 to ay/ax, 0..16
-  const u64 den = 16 * ax + k * ay;
-  const bool dneg = k * ax > 16 * ay;
-  const u64 num = dneg ? k * ax - 16 * ay : 16 * ay - k * ax;  // <= ax/2 + 16
-  // d in Q32: num / den <= 1/32 + tiny; shift num so that the quotient keeps 32 fraction bits without overflow.
-  const unsigned lz = leading_zeros(num);
-  const unsigned sh = lz >= 33 ? 32 : lz - 1;
-  u64 d = ((num << sh) + den / 2) / den;
-  d = sh == 32 ? d : d << (32 - sh);
-  const u64 d2 = (d * d + (u64(1) << 31)) >> 32;
-  const u64 h = 1431655765u - ((d2 * 858993459u + (u64(1) << 31)) >> 32);  // 1/3 - d^2/5, Q32
-  const u64 corr = (((d * d2 + (u64(1) << 31)) >> 32) * h + (u64(1) << 31)) >> 32;
-  const i64 at_d = static_cast<i64>(d - corr) * (i64(1) << 29);  // Q61
-  i64 a = k_atan_table_q61[k] + (dneg ? -at_d : at_d);
+  const u64 t = ((ay << 32) + ax / 2) / ax;     // Q32 in [0, 2^32]
+  const u64 k = (t + (u64(1) << 27)) >> 28;     // 0..16
+  const i64 h = static_cast<i64>(t) - static_cast<i64>(k << 28);
+  const i64* c = k_atan_taylor_q32[k];
+  i64 p = c[5];
+  p = c[4] + round_shift(h * p, 32);
+  p = c[3] + round_shift(h * p, 32);
+  p = c[2] + round_shift(h * p, 32);
+  p = c[1] + round_shift(h * p, 32);
+  p = c[0] + round_shift(h * p, 32);
+  i64 a = k_atan_table_q61[k] + round_shift(h * p, 32) * (i64(1) << 29);
   if (swap) a = k_pi_q61 / 2 - a;
   return a;
 }
