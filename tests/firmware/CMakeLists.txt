@@ -56,3 +56,20 @@ function(qorient_add_firmware name)
 endfunction()
 
 qorient_add_firmware(fw_math_${fw_target} math_selftest.cpp)
+
+# Instruction counts: the plugin is a host shared library, built with the host C compiler.
+find_program(QORIENT_HOST_CC NAMES cc gcc clang)
+if(QORIENT_QEMU_ARM AND QORIENT_HOST_CC)
+  set(plugin ${CMAKE_CURRENT_BINARY_DIR}/insn_count.so)
+  add_custom_command(OUTPUT ${plugin}
+    COMMAND ${QORIENT_HOST_CC} -shared -fPIC -O2 -fvisibility=hidden -Wall -Wextra -o ${plugin}
+      ${fw_dir}/plugin/insn_count.c
+    DEPENDS ${fw_dir}/plugin/insn_count.c ${fw_dir}/plugin/qemu_plugin_api.h
+    COMMENT "Building the QEMU instruction-count plugin (host)")
+  add_custom_target(qorient_insn_count_plugin ALL DEPENDS ${plugin})
+  qorient_add_firmware(fw_cost_${fw_target} cost_bench.cpp)
+  set_tests_properties(fw_cost_${fw_target}_qemu PROPERTIES PASS_REGULAR_EXPRESSION "entry empty")
+  add_test(NAME fw_cost_${fw_target}_insns COMMAND ${fw_dir}/count-insns.sh ${QORIENT_QEMU_ARM} ${fw_machine}
+    $<TARGET_FILE:fw_cost_${fw_target}> ${plugin} ${QORIENT_ARM_NM} ${fw_target})
+  set_tests_properties(fw_cost_${fw_target}_insns PROPERTIES LABELS "firmware" TIMEOUT 300)
+endif()
