@@ -35,6 +35,7 @@ if(QORIENT_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.
 endif()
 add_subdirectory(freestanding)
 add_subdirectory(firmware)
+add_subdirectory(install)
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/accuracy/CMakeLists.txt")
   add_subdirectory(accuracy)
 endif()

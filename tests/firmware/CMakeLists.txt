@@ -9,6 +9,12 @@ if(NOT QORIENT_FIRMWARE)
   target_compile_options(qorient_fw_math_host PRIVATE ${QORIENT_WARNINGS})
   add_test(NAME fw_math_host COMMAND qorient_fw_math_host)
   set_tests_properties(fw_math_host PROPERTIES LABELS "firmware" FAIL_REGULAR_EXPRESSION "MISMATCH|FAIL")
+  # Code size per function group on M0+/M4F; fails if the library puts anything in .data or .bss.
+  find_program(QORIENT_ARM_CXX NAMES arm-none-eabi-g++)
+  if(QORIENT_ARM_CXX)
+    add_test(NAME fw_size_table COMMAND ${fw_dir}/size-table.sh ${PROJECT_SOURCE_DIR} ${QORIENT_ARM_CXX})
+    set_tests_properties(fw_size_table PROPERTIES LABELS "firmware;freestanding" TIMEOUT 600)
+  endif()
   return()
 endif()
 

@@ -1,0 +1,10 @@
+# A downstream project: uses qorient through find_package (installed tree) or add_subdirectory (source tree).
+cmake_minimum_required(VERSION 3.16)
+project(qorient_consumer LANGUAGES CXX)
+if(QORIENT_CONSUMER_SUBDIR)
+  add_subdirectory(${QORIENT_CONSUMER_SUBDIR} qorient)
+else()
+  find_package(qorient 0.1 REQUIRED)
+endif()
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE qorient::qorient)
