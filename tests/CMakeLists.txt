@@ -7,7 +7,6 @@ endif()
 
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
-include(GoogleTest)
 
 # qorient_add_gtest(<name> SOURCES <files...> [LIBS <targets...>] [LABELS <labels...>])
 function(qorient_add_gtest name)
@@ -20,7 +19,10 @@ function(qorient_add_gtest name)
   if(NOT arg_LABELS)
     set(arg_LABELS unit)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${arg_LABELS}")
+  # One CTest test per executable (the gtest output names each case): fast under the sanitizers, and
+  # set_tests_properties keeps every label.
+  add_test(NAME ${name} COMMAND ${name} --gtest_color=no)
+  set_tests_properties(${name} PROPERTIES LABELS "${arg_LABELS}" TIMEOUT 600)
 endfunction()
 
 add_subdirectory(lib)

@@ -4,7 +4,8 @@ find_package(benchmark REQUIRED)
 find_package(PkgConfig)
 
 add_executable(qorient_math_bench
-  math_fixed_bench.cpp)
+  math_fixed_bench.cpp
+  math_float_bench.cpp)
 target_link_libraries(qorient_math_bench PRIVATE qorient::qorient benchmark::benchmark benchmark::benchmark_main)
 
 # libfixmath (Debian libfixmath-dev: a static library and headers) is the peer for q16_16.

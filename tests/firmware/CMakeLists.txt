@@ -74,6 +74,7 @@ if(QORIENT_QEMU_ARM AND QORIENT_HOST_CC)
     COMMENT "Building the QEMU instruction-count plugin (host)")
   add_custom_target(qorient_insn_count_plugin ALL DEPENDS ${plugin})
   qorient_add_firmware(fw_cost_${fw_target} cost_bench.cpp)
+  target_compile_options(fw_cost_${fw_target} PRIVATE -O2)  # the table reports -O2 code
   set_tests_properties(fw_cost_${fw_target}_qemu PROPERTIES PASS_REGULAR_EXPRESSION "entry empty")
   add_test(NAME fw_cost_${fw_target}_insns COMMAND ${fw_dir}/count-insns.sh ${QORIENT_QEMU_ARM} ${fw_machine}
     $<TARGET_FILE:fw_cost_${fw_target}> ${plugin} ${QORIENT_ARM_NM} ${fw_target})

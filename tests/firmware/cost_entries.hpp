@@ -3,6 +3,7 @@
 #define QORIENT_COST_ENTRIES_HPP
 
 #include <qorient/math.hpp>
+#include <qorient/quat.hpp>
 
 namespace cost {
 
@@ -44,6 +45,61 @@ template <typename T>
 __attribute__((noinline)) void atan2_() {
   io<T>::put(T(qorient::atan2(io<T>::in_a(), io<T>::in_b())));
 }
+template <typename T>
+struct qio {
+  static volatile typename T::storage_type q[4], r[4], out[4];
+  static qorient::quat<T> in_q() { return {T::from_raw(q[0]), T::from_raw(q[1]), T::from_raw(q[2]), T::from_raw(q[3])}; }
+  static qorient::quat<T> in_r() { return {T::from_raw(r[0]), T::from_raw(r[1]), T::from_raw(r[2]), T::from_raw(r[3])}; }
+  static void put(qorient::quat<T> v) {
+    out[0] = v.w.raw();
+    out[1] = v.x.raw();
+    out[2] = v.y.raw();
+    out[3] = v.z.raw();
+  }
+  static void put(qorient::vec3<T> v) {
+    out[0] = v.x.raw();
+    out[1] = v.y.raw();
+    out[2] = v.z.raw();
+  }
+};
+// A unit quaternion (0.5, 0.5, 0.5, 0.5) and a slightly non-unit one, for products, rotations and normalize.
+template <typename T>
+volatile typename T::storage_type qio<T>::q[4] = {T(0.5).raw(), T(0.5).raw(), T(0.5).raw(), T(0.5).raw()};
+template <typename T>
+volatile typename T::storage_type qio<T>::r[4] = {T(0.8).raw(), T(0.36).raw(), T(-0.48).raw(), T(0.01).raw()};
+template <typename T>
+volatile typename T::storage_type qio<T>::out[4] = {0, 0, 0, 0};
+
+template <typename T>
+__attribute__((noinline)) void quat_mul() {
+  qio<T>::put(qio<T>::in_q() * qio<T>::in_r());
+}
+template <typename T>
+__attribute__((noinline)) void quat_rotate() {
+  const qorient::quat<T> r = qio<T>::in_r();
+  qio<T>::put(qorient::rotate(qio<T>::in_q(), qorient::vec3<T>{r.x, r.y, r.z}));
+}
+template <typename T>
+__attribute__((noinline)) void quat_normalize() {
+  qio<T>::put(qorient::normalize(qio<T>::in_r()).value);
+}
+volatile float g_fq[4] = {0.5f, 0.5f, 0.5f, 0.5f}, g_fr[4] = {0.8f, 0.36f, -0.48f, 0.01f}, g_fqo[4];
+__attribute__((noinline)) void quat_mul_f() {
+  const qorient::quatf a{g_fq[0], g_fq[1], g_fq[2], g_fq[3]}, b{g_fr[0], g_fr[1], g_fr[2], g_fr[3]};
+  const qorient::quatf c = a * b;
+  g_fqo[0] = c.w;
+  g_fqo[1] = c.x;
+  g_fqo[2] = c.y;
+  g_fqo[3] = c.z;
+}
+__attribute__((noinline)) void quat_normalize_f() {
+  const qorient::quatf c = qorient::normalize(qorient::quatf{g_fr[0], g_fr[1], g_fr[2], g_fr[3]}).value;
+  g_fqo[0] = c.w;
+  g_fqo[1] = c.x;
+  g_fqo[2] = c.y;
+  g_fqo[3] = c.z;
+}
+
 __attribute__((noinline)) void sqrt_f() { g_fout = qorient::sqrt(g_fa); }
 __attribute__((noinline)) void sin_f() { g_fout = qorient::sin(g_fa); }
 __attribute__((noinline)) void atan2_f() { g_fout = qorient::atan2(g_fa, g_fb); }
@@ -61,6 +117,13 @@ inline constexpr entry k_entries[] = {
       {"q16_16 sqrt", sqrt_<qorient::q16_16>},
       {"q16_16 sin", sin_<qorient::q16_16>},
       {"q16_16 atan2", atan2_<qorient::q16_16>},
+      {"q2_30 quat product", quat_mul<qorient::q2_30>},
+      {"q2_30 quat rotate", quat_rotate<qorient::q2_30>},
+      {"q2_30 quat normalize", quat_normalize<qorient::q2_30>},
+      {"q2_14 quat product", quat_mul<qorient::q2_14>},
+      {"q2_14 quat normalize", quat_normalize<qorient::q2_14>},
+      {"float quat product", quat_mul_f},
+      {"float quat normalize", quat_normalize_f},
       {"float sqrt", sqrt_f},
       {"float sin", sin_f},
       {"float atan2", atan2_f},

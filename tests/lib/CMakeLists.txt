@@ -1,3 +1,10 @@
 # One test executable per library header (tests/lib/<header>_test.cpp). Add one line per suite.
 qorient_add_gtest(fixed_test SOURCES fixed_test.cpp)
 qorient_add_gtest(math_fixed_test SOURCES math_fixed_test.cpp LABELS unit accuracy)
+qorient_add_gtest(math_float_test SOURCES math_float_test.cpp LABELS unit accuracy)
+qorient_add_gtest(quat_test SOURCES quat_test.cpp)
+qorient_add_gtest(vec_test SOURCES vec_test.cpp)
+qorient_add_gtest(mat_test SOURCES mat_test.cpp)
+qorient_add_gtest(rodrigues_test SOURCES rodrigues_test.cpp)
+qorient_add_gtest(slerp_test SOURCES slerp_test.cpp)
+qorient_add_gtest(euler_test SOURCES euler_test.cpp)

@@ -114,7 +114,10 @@ class fixed {
                : static_cast<I>(q);
   }
 
-  constexpr fixed operator-() const noexcept { return from_raw(detail::saturate<Storage>(-Intermediate(raw_))); }
+  constexpr fixed operator-() const noexcept {
+    return from_raw(raw_ == std::numeric_limits<Storage>::lowest() ? std::numeric_limits<Storage>::max()
+                                                                   : static_cast<Storage>(-raw_));
+  }
   constexpr fixed operator+() const noexcept { return *this; }
 
   constexpr fixed& operator+=(fixed o) noexcept { return *this = *this + o; }

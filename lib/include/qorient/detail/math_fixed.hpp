@@ -405,31 +405,55 @@ constexpr bool isfinite(fixed<S, I, F>) noexcept {
   return true;
 }
 
-// sum_products(a0, b0, a1, b1, ...) = a0*b0 + a1*b1 + ...: accumulated exactly in 64 bits and rounded once
-// (<= 0.5 LSB), saturated; for the 4-term sums of quaternion products. The accumulation itself saturates if the
-// exact sum would leave the 64-bit range (impossible for up to 4 terms of 32-bit values with |v| <= 2).
+namespace detail {
+// Exact sums of products for sum_products. 16-bit storage: 32-bit products, a 64-bit sum that cannot overflow.
+template <typename S, typename I, unsigned F>
+constexpr void accumulate_narrow(i64&) noexcept {}
+template <typename S, typename I, unsigned F, typename... Rest>
+constexpr void accumulate_narrow(i64& acc, fixed<S, I, F> a, fixed<S, I, F> b, Rest... rest) noexcept {
+  acc += static_cast<i64>(static_cast<std::int32_t>(a.raw()) * static_cast<std::int32_t>(b.raw()));
+  accumulate_narrow<S, I, F>(acc, rest...);
+}
+// 32-bit storage: 64-bit products summed modulo 2^64 (well defined), plus the sum of each product's top bits
+// (p >> 56), which tells whether the exact sum fits 64 bits.
+template <typename S, typename I, unsigned F>
+constexpr void accumulate_wide(u64&, std::int32_t&) noexcept {}
+template <typename S, typename I, unsigned F, typename... Rest>
+constexpr void accumulate_wide(u64& acc, std::int32_t& top, fixed<S, I, F> a, fixed<S, I, F> b,
+                               Rest... rest) noexcept {
+  const i64 p = static_cast<i64>(a.raw()) * static_cast<i64>(b.raw());
+  acc += static_cast<u64>(p);
+  top += static_cast<std::int32_t>(floor_shift(p, 56));  // in [-64, 64]
+  accumulate_wide<S, I, F>(acc, top, rest...);
+}
+// round(s / 2^n), ties away from zero, without a branch: floor((s + 2^(n-1) - [s < 0]) / 2^n).
+constexpr i64 round_shift_fast(i64 s, unsigned n) noexcept {
+  return floor_shift(s + ((i64(1) << n) >> 1) - i64(s < 0), n);
+}
+}  // namespace detail
+
+// sum_products(a0, b0, a1, b1, ...) = a0*b0 + a1*b1 + ... (up to 8 pairs): the exact sum of the products rounded
+// once to nearest (<= 0.5 LSB), ties away from zero, saturated: for quaternion and vector products. Results whose
+// exact sum leaves the 64-bit range (|sum| >= 2^62 for 32-bit storage, far beyond max()) saturate by its sign.
 template <typename S, typename I, unsigned F, typename... Rest>
 constexpr fixed<S, I, F> sum_products(fixed<S, I, F> a, fixed<S, I, F> b, Rest... rest) noexcept {
   static_assert(sizeof...(Rest) % 2 == 0, "qorient::sum_products takes pairs");
-  detail::i64 acc = 0;
-  bool over = false;
-  const fixed<S, I, F> v[] = {a, b, rest...};
-  for (unsigned i = 0; i < sizeof(v) / sizeof(v[0]); i += 2) {
-    const detail::i64 p = static_cast<detail::i64>(v[i].raw()) * static_cast<detail::i64>(v[i + 1].raw());
-    if ((p > 0 && acc > std::numeric_limits<detail::i64>::max() - p) ||
-        (p < 0 && acc < std::numeric_limits<detail::i64>::lowest() - p)) {
-      over = true;
-      acc = p > 0 ? std::numeric_limits<detail::i64>::max() : std::numeric_limits<detail::i64>::lowest();
-      continue;
-    }
-    if (!over) acc += p;
+  constexpr int pairs = 1 + int(sizeof...(Rest)) / 2;
+  static_assert(pairs <= 8, "qorient::sum_products: at most 8 pairs");
+  using T = fixed<S, I, F>;
+  if constexpr (sizeof(S) <= 2) {
+    detail::i64 acc = 0;
+    detail::accumulate_narrow<S, I, F>(acc, a, b, rest...);
+    return T::from_raw(detail::saturate<S>(detail::round_shift_fast(acc, F)));
+  } else {
+    detail::u64 acc = 0;
+    std::int32_t top = 0;
+    detail::accumulate_wide<S, I, F>(acc, top, a, b, rest...);
+    // The exact sum lies in [top * 2^56, (top + pairs) * 2^56): inside (-2^63 + 2^56, 2^63 - 2^56) when
+    // -127 <= top <= 127 - pairs, so the wrapped sum is exact and adding the rounding half cannot overflow.
+    if (top < -127 || top > 127 - pairs) return top < 0 ? T::lowest_value() : T::max_value();
+    return T::from_raw(detail::saturate<S>(detail::round_shift_fast(detail::to_signed(acc), F)));
   }
-  if (over) return acc > 0 ? fixed<S, I, F>::max_value() : fixed<S, I, F>::lowest_value();
-  if (F == 0) return fixed<S, I, F>::from_raw(detail::saturate<S>(acc));
-  const detail::i64 half = detail::i64(1) << (F == 0 ? 0 : F - 1);
-  if (acc > std::numeric_limits<detail::i64>::max() - half || acc < std::numeric_limits<detail::i64>::lowest() + half)
-    return acc > 0 ? fixed<S, I, F>::max_value() : fixed<S, I, F>::lowest_value();
-  return fixed<S, I, F>::from_raw(detail::saturate<S>(detail::round_shift(acc, F)));
 }
 
 }  // namespace qorient

@@ -1,0 +1,749 @@
+// Freestanding float and double math: sqrt, rsqrt, sin, cos, sincos, atan2, asin, acos, abs, min, max, clamp,
+// copysign, isnan, isinf, isfinite. No <cmath>, no libm: the only non-arithmetic operation is the square-root
+// instruction on targets that have one (x86 SSE2, ARM VFP, AArch64); elsewhere and in constant evaluation sqrt is a
+// correctly rounded integer algorithm. Requires IEEE-754 binary32/binary64, round-to-nearest, and no -ffast-math
+// (the code relies on exact rounding, e.g. the 1.5*2^52 round-to-integer trick and error-free transformations).
+// Float functions evaluate in double internally (as glibc's sinf does), so float results are identical on every
+// target with IEEE double arithmetic, hardware or soft-float.
+//
+// Worst errors quoted below are measured by tests/lib/math_float_test.cpp against x87 long double references over
+// its dense grids, random and edge values (0.4-1.2 million points per function and type; 37,500 beyond the trig domain): run
+// `build/<dir>/tests/lib/math_float_test | grep worst` (or ctest -R MathFloat). "ULP" is the spacing of the format at
+// the exact result. Results below 2^-8 in magnitude were also within 0.65 ULP (the issue would allow 2^-32 absolute
+// for float, 2^-61 for double there).
+#ifndef QORIENT_DETAIL_MATH_FLOAT_HPP
+#define QORIENT_DETAIL_MATH_FLOAT_HPP
+
+#include <cstdint>
+#include <limits>
+
+#include <qorient/scalar.hpp>
+
+#if (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
+#define QORIENT_DETAIL_HW_SQRT_F32 1
+#define QORIENT_DETAIL_HW_SQRT_F64 1
+#elif defined(__aarch64__)
+#define QORIENT_DETAIL_HW_SQRT_F32 1
+#define QORIENT_DETAIL_HW_SQRT_F64 1
+#elif defined(__arm__) && defined(__ARM_FP)
+#if (__ARM_FP & 4)
+#define QORIENT_DETAIL_HW_SQRT_F32 1
+#endif
+#if (__ARM_FP & 8)
+#define QORIENT_DETAIL_HW_SQRT_F64 1
+#endif
+#endif
+
+namespace qorient {
+namespace detail {
+namespace flt {
+
+static_assert(std::numeric_limits<float>::is_iec559 && sizeof(float) == 4, "qorient needs IEEE binary32 float");
+static_assert(std::numeric_limits<double>::is_iec559 && sizeof(double) == 8, "qorient needs IEEE binary64 double");
+
+constexpr std::uint32_t to_bits(float x) noexcept { return __builtin_bit_cast(std::uint32_t, x); }
+constexpr std::uint64_t to_bits(double x) noexcept { return __builtin_bit_cast(std::uint64_t, x); }
+constexpr float f32(std::uint32_t b) noexcept { return __builtin_bit_cast(float, b); }
+constexpr double f64(std::uint64_t b) noexcept { return __builtin_bit_cast(double, b); }
+
+constexpr bool is_nan(float x) noexcept { return (to_bits(x) & 0x7fffffffu) > 0x7f800000u; }
+constexpr bool is_nan(double x) noexcept { return (to_bits(x) & 0x7fffffffffffffffull) > 0x7ff0000000000000ull; }
+constexpr bool sign_bit(float x) noexcept { return (to_bits(x) >> 31) != 0u; }
+constexpr bool sign_bit(double x) noexcept { return (to_bits(x) >> 63) != 0u; }
+constexpr float fabs(float x) noexcept { return f32(to_bits(x) & 0x7fffffffu); }
+constexpr double fabs(double x) noexcept { return f64(to_bits(x) & 0x7fffffffffffffffull); }
+constexpr float with_sign(float mag, bool neg) noexcept { return neg ? -mag : mag; }
+constexpr double with_sign(double mag, bool neg) noexcept { return neg ? -mag : mag; }
+
+// 2^n for -1022 <= n <= 1023, exact.
+constexpr double pow2(int n) noexcept { return f64(static_cast<std::uint64_t>(n + 1023) << 52); }
+
+// ---- square root -------------------------------------------------------------------------------------------------
+// Digit-by-digit (restoring) square root of M * 2^P where the loop keeps e = (N - Q^2) / 2^b, with Q the result bits
+// decided so far; rounds to nearest (a tie is impossible for an irrational or exact root).
+
+constexpr float sqrt_soft(float x) noexcept {
+  const std::uint32_t b = to_bits(x);
+  if ((b & 0x7fffffffu) == 0u) return x;  // +-0
+  if (is_nan(x)) return x;
+  if (b >> 31) return std::numeric_limits<float>::quiet_NaN();  // negative
+  if (b == 0x7f800000u) return x;  // +inf
+  int e = static_cast<int>(b >> 23);
+  std::uint32_t m = b & 0x7fffffu;
+  if (e == 0) {  // subnormal: normalise
+    int s = 0;
+    while ((m & 0x800000u) == 0u) {
+      m <<= 1;
+      ++s;
+    }
+    e = 1 - s;
+  } else {
+    m |= 0x800000u;
+  }
+  int ex = e - 150;  // x = m * 2^ex
+  if (ex % 2 == 0) {  // want x = M * 2^ex with ex odd, M in [2^23, 2^25)
+    m <<= 1;
+    ex -= 1;
+  }
+  // q = floor(sqrt(M * 2^23)) in [2^23, 2^24)
+  std::uint32_t rem = m, s = 0, q = 0;
+  for (int bit = 23;; --bit) {
+    const std::uint32_t t = s + (1u << bit);
+    if (rem >= t) {
+      rem -= t;
+      s = t + (1u << bit);
+      q |= 1u << bit;
+    }
+    if (bit == 0) break;
+    rem <<= 1;
+  }
+  if (rem > q) ++q;  // N - q^2 > q  <=>  sqrt(N) > q + 1/2
+  const int k = (ex - 23) / 2;
+  return f32((static_cast<std::uint32_t>(k + 149) << 23) + q);
+}
+
+constexpr double sqrt_soft(double x) noexcept {
+  const std::uint64_t b = to_bits(x);
+  if ((b & 0x7fffffffffffffffull) == 0u) return x;
+  if (is_nan(x)) return x;
+  if (b >> 63) return std::numeric_limits<double>::quiet_NaN();
+  if (b == 0x7ff0000000000000ull) return x;
+  int e = static_cast<int>(b >> 52);
+  std::uint64_t m = b & 0xfffffffffffffull;
+  if (e == 0) {
+    int s = 0;
+    while ((m & 0x10000000000000ull) == 0u) {
+      m <<= 1;
+      ++s;
+    }
+    e = 1 - s;
+  } else {
+    m |= 0x10000000000000ull;
+  }
+  int ex = e - 1075;
+  if (ex % 2 != 0) {  // want ex even, M in [2^52, 2^54)
+    m <<= 1;
+    ex -= 1;
+  }
+  // q = floor(sqrt(M * 2^52)) in [2^52, 2^53); rem < 2^56 throughout
+  std::uint64_t rem = m, s = 0, q = 0;
+  for (int bit = 52;; --bit) {
+    const std::uint64_t t = s + (std::uint64_t{1} << bit);
+    if (rem >= t) {
+      rem -= t;
+      s = t + (std::uint64_t{1} << bit);
+      q |= std::uint64_t{1} << bit;
+    }
+    if (bit == 0) break;
+    rem <<= 1;
+  }
+  if (rem > q) ++q;
+  const int k = (ex - 52) / 2;
+  return f64((static_cast<std::uint64_t>(k + 1074) << 52) + q);
+}
+
+#if defined(QORIENT_DETAIL_HW_SQRT_F32)
+inline float sqrt_hw(float x) noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  __asm__("sqrtss %0, %0" : "+x"(x));  // in place: sqrtss merges into its destination, so no false dependency
+#elif defined(__aarch64__)
+  __asm__("fsqrt %s0, %s0" : "+w"(x));
+#else
+  __asm__("vsqrt.f32 %0, %0" : "+t"(x));
+#endif
+  return x;
+}
+#endif
+#if defined(QORIENT_DETAIL_HW_SQRT_F64)
+inline double sqrt_hw(double x) noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  __asm__("sqrtsd %0, %0" : "+x"(x));
+#elif defined(__aarch64__)
+  __asm__("fsqrt %d0, %d0" : "+w"(x));
+#else
+  __asm__("vsqrt.f64 %P0, %P0" : "+w"(x));
+#endif
+  return x;
+}
+#endif
+
+constexpr float sqrt_any(float x) noexcept {
+#if defined(QORIENT_DETAIL_HW_SQRT_F32)
+  if (!__builtin_is_constant_evaluated()) return sqrt_hw(x);
+#endif
+  return sqrt_soft(x);
+}
+constexpr double sqrt_any(double x) noexcept {
+#if defined(QORIENT_DETAIL_HW_SQRT_F64)
+  if (!__builtin_is_constant_evaluated()) return sqrt_hw(x);
+#endif
+  return sqrt_soft(x);
+}
+
+// ---- double-double helpers ---------------------------------------------------------------------------------------
+struct dd {
+  double hi;
+  double lo;
+};
+
+// Knuth's TwoSum: hi + lo == a + b exactly.
+constexpr dd two_sum(double a, double b) noexcept {
+  const double s = a + b;
+  const double bb = s - a;
+  return {s, (a - (s - bb)) + (b - bb)};
+}
+// Dekker's product with a bit-mask split (26 + 27 bits): lo is a*b - hi to within 2^-78 |a*b|. The split is by
+// masking, not Veltkamp's multiplication, so FMA contraction cannot break it.
+constexpr dd two_prod(double a, double b) noexcept {
+  const double p = a * b;
+  const double ah = f64(to_bits(a) & 0xfffffffff8000000ull), al = a - ah;
+  const double bh = f64(to_bits(b) & 0xfffffffff8000000ull), bl = b - bh;
+  return {p, (((ah * bh - p) + ah * bl) + al * bh) + al * bl};
+}
+constexpr dd dd_sub(double ah, double al, double bh, double bl) noexcept {  // (ah + al) - (bh + bl)
+  const dd s = two_sum(ah, -bh);
+  const double lo = s.lo + (al - bl);
+  const double hi = s.hi + lo;
+  return {hi, lo - (hi - s.hi)};
+}
+
+// ---- constants ---------------------------------------------------------------------------------------------------
+constexpr double pi_hi = 0x1.921fb54442d18p+1, pi_lo = 0x1.1a62633145c07p-53;
+constexpr double pio2_hi = 0x1.921fb54442d18p+0, pio2_lo = 0x1.1a62633145c07p-54;
+constexpr double pio4_hi = 0x1.921fb54442d18p-1;
+constexpr double three_pio4 = 0x1.2d97c7f3321d2p+1;
+constexpr double two_over_pi = 0x1.45f306dc9c883p-1;
+constexpr double round_shift = 0x1.8p52;  // (v + 1.5*2^52) - 1.5*2^52 rounds |v| < 2^51 to an integer
+// pi/2 = pio2_1 + pio2_2 + pio2_3 + O(2^-122); pio2_1 and pio2_2 have 33 significant bits, so k*pio2_1 and
+// k*pio2_2 are exact for |k| < 2^20 (Cody & Waite 1980).
+constexpr double pio2_1 = 0x1.921fb54400000p+0, pio2_2 = 0x1.0b4611a600000p-34, pio2_3 = 0x1.3198a2e037073p-69;
+constexpr double pio2_2f = 0x1.0b4611a626331p-34;  // pio2_1 + pio2_2f = pi/2 + O(2^-87), for float arguments
+
+constexpr float pi_f = 0x1.921fb6p+1f, pio2_f = 0x1.921fb6p+0f, pio4_f = 0x1.921fb6p-1f, three_pio4_f = 0x1.2d97c8p+1f;
+
+// atan(j/8), j = 0..8, as hi + lo.
+inline constexpr double atan_tab_hi[9] = {0.0,
+                                          0x1.fd5ba9aac2f6ep-4,
+                                          0x1.f5b75f92c80ddp-3,
+                                          0x1.6f61941e4def1p-2,
+                                          0x1.dac670561bb4fp-2,
+                                          0x1.1e00babdefeb4p-1,
+                                          0x1.4978fa3269ee1p-1,
+                                          0x1.700a7c5784634p-1,
+                                          0x1.921fb54442d18p-1};
+inline constexpr double atan_tab_lo[9] = {0.0,
+                                          -0x1.cd37686760c17p-59,
+                                          0x1.8ab6e3cf7afbdp-57,
+                                          -0x1.c63aae6f6e918p-56,
+                                          0x1.a2b7f222f65e2p-56,
+                                          -0x1.928df287a668fp-58,
+                                          0x1.2419a87f2a458p-56,
+                                          -0x1.8c34d25aadef6p-56,
+                                          0x1.1a62633145c07p-55};
+
+// Bits of 2/pi, 32 per word, most significant first (1344 bits; enough for every finite double).
+inline constexpr std::uint32_t two_over_pi_bits[42] = {
+    0xA2F9836Eu, 0x4E441529u, 0xFC2757D1u, 0xF534DDC0u, 0xDB629599u, 0x3C439041u, 0xFE5163ABu, 0xDEBBC561u,
+    0xB7246E3Au, 0x424DD2E0u, 0x06492EEAu, 0x09D1921Cu, 0xFE1DEB1Cu, 0xB129A73Eu, 0xE88235F5u, 0x2EBB4484u,
+    0xE99C7026u, 0xB45F7E41u, 0x3991D639u, 0x835339F4u, 0x9C845F8Bu, 0xBDF9283Bu, 0x1FF897FFu, 0xDE05980Fu,
+    0xEF2F118Bu, 0x5A0A6D1Fu, 0x6D367ECFu, 0x27CB09B7u, 0x4F463F66u, 0x9E5FEA2Du, 0x7527BAC7u, 0xEBE5F17Bu,
+    0x3D0739F7u, 0x8A5292EAu, 0x6BFB5FB1u, 0x1F8D5D08u, 0x56033046u, 0xFC7B6BABu, 0xF0CFBC20u, 0x9AF4361Du,
+    0xA9E39161u, 0x5EE61B08u};
+
+// ---- trigonometric argument reduction ----------------------------------------------------------------------------
+// x = n*pi/2 + (y + yy), |y + yy| <= pi/4 (+ a few ulp), yy below half an ulp of y.
+struct reduced {
+  double y;
+  double yy;
+  int n;  // quadrant, 0..3
+};
+
+// |x| <= 2^20: three-part Cody-Waite reduction; error about 2^-97 absolute.
+constexpr reduced reduce_medium(double x) noexcept {
+  const double k = (x * two_over_pi + round_shift) - round_shift;
+  const double r0 = x - k * pio2_1;  // exact
+  const dd s = two_sum(r0, -(k * pio2_2));  // k*pio2_2 exact
+  const dd t = two_sum(s.hi, s.lo - k * pio2_3);
+  return {t.hi, t.lo, static_cast<int>(k) & 3};
+}
+
+constexpr int clz64(std::uint64_t v) noexcept {  // v != 0
+  int n = 0;
+  if ((v >> 32) == 0u) { n += 32; v <<= 32; }
+  if ((v >> 48) == 0u) { n += 16; v <<= 16; }
+  if ((v >> 56) == 0u) { n += 8; v <<= 8; }
+  if ((v >> 60) == 0u) { n += 4; v <<= 4; }
+  if ((v >> 62) == 0u) { n += 2; v <<= 2; }
+  if ((v >> 63) == 0u) { n += 1; }
+  return n;
+}
+
+// Finite |x| > 2^20: Payne-Hanek reduction (Payne & Hanek 1983; Muller, "Elementary Functions", ch. 11):
+// x = m * 2^s, the 224 bits of 2/pi that matter for (x * 2/pi) mod 4 are multiplied by m exactly (32-bit limbs,
+// so it runs on Cortex-M0+), and 128 fraction bits are kept; error below 2^-125 absolute in y + yy.
+constexpr reduced reduce_large(double x) noexcept {
+  const std::uint64_t b = to_bits(x);
+  const bool neg = (b >> 63) != 0u;
+  const int e = static_cast<int>((b >> 52) & 0x7ffu);
+  const std::uint64_t m = (b & 0xfffffffffffffull) | 0x10000000000000ull;
+  const int s = e - 1075;  // |x| = m * 2^s
+  const int k0 = s >= 34 ? (s - 2) / 32 : 0;  // words before k0 contribute multiples of 4
+  std::uint32_t p[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};  // little-endian limbs of m * B
+  const std::uint64_t ml = m & 0xffffffffu, mh = m >> 32;
+  for (int i = 0; i < 7; ++i) {
+    const std::uint64_t bi = two_over_pi_bits[k0 + 6 - i];
+    std::uint64_t t = p[i] + bi * ml;
+    p[i] = static_cast<std::uint32_t>(t);
+    t = p[i + 1] + bi * mh + (t >> 32);
+    p[i + 1] = static_cast<std::uint32_t>(t);
+    std::uint64_t carry = t >> 32;
+    for (int j = i + 2; j < 9 && carry != 0u; ++j) {
+      t = p[j] + carry;
+      p[j] = static_cast<std::uint32_t>(t);
+      carry = t >> 32;
+    }
+  }
+  const int sh = 32 * k0 + 224 - s;  // fraction bits of p: 191 <= sh <= 256 for |x| > 2^20 (s >= -32)
+  auto get64 = [&p](int pos) -> std::uint64_t {  // bits [pos, pos + 64), pos >= 0
+    const int w = pos / 32, o = pos % 32;
+    const std::uint64_t lo = (w < 9 ? std::uint64_t{p[w]} : 0u) | ((w + 1 < 9 ? std::uint64_t{p[w + 1]} : 0u) << 32);
+    const std::uint64_t hi = w + 2 < 9 ? std::uint64_t{p[w + 2]} : 0u;
+    return o == 0 ? lo : (lo >> o) | (hi << (64 - o));
+  };
+  int n = static_cast<int>(get64(sh) & 3u);
+  std::uint64_t fh = get64(sh - 64), fl = get64(sh - 128);
+  bool fneg = false;
+  if ((fh >> 63) != 0u) {  // fraction >= 1/2: use fraction - 1
+    ++n;
+    fneg = true;
+    fl = ~fl + 1u;
+    fh = ~fh + (fl == 0u ? 1u : 0u);
+  }
+  int scale = -64;  // value = (fh * 2^64 + fl) * 2^(scale - 64)
+  if (fh == 0u) {
+    fh = fl;
+    fl = 0;
+    scale -= 64;
+  }
+  if (fh == 0u) return {0.0, 0.0, n & 3};  // cannot happen for a finite double (pi is irrational)
+  const int lz = clz64(fh);
+  if (lz != 0) {
+    fh = (fh << lz) | (fl >> (64 - lz));
+    fl <<= lz;
+    scale -= lz;
+  }
+  const double d1 = static_cast<double>(fh >> 11) * pow2(scale + 11);
+  const double d2 = static_cast<double>(((fh & 0x7ffu) << 42) | (fl >> 22)) * pow2(scale + 11 - 53);
+  const dd pr = two_prod(d1, pio2_hi);
+  const double lo = pr.lo + (d1 * pio2_lo + d2 * pio2_hi);
+  dd r = two_sum(pr.hi, lo);
+  if (fneg != neg) r = {-r.hi, -r.lo};
+  if (neg) n = -n;
+  return {r.hi, r.lo, n & 3};
+}
+
+constexpr reduced reduce(double x) noexcept {
+  return fabs(x) <= 0x1p20 ? reduce_medium(x) : reduce_large(x);
+}
+
+// ---- double kernels on [-pi/4, pi/4] -----------------------------------------------------------------------------
+// Taylor polynomials (truncation below 2^-62 relative there), evaluated as y + small correction; yy is the
+// reduction tail: sin(y + yy) = sin y + yy cos y, cos(y + yy) = cos y - yy sin y.
+constexpr double ksin(double y, double yy) noexcept {
+  const double z = y * y;
+  const double v = z * y;
+  const double r =
+      0x1.1111111111111p-7 +
+      z * (-0x1.a01a01a01a01ap-13 +
+           z * (0x1.71de3a556c734p-19 +
+                z * (-0x1.ae64567f544e4p-26 +
+                     z * (0x1.6124613a86d09p-33 + z * (-0x1.ae7f3e733b81fp-41 + z * 0x1.952c77030ad4ap-49)))));
+  return y + (v * (-0x1.5555555555555p-3 + z * r) + (yy - 0.5 * z * yy));
+}
+constexpr double kcos(double y, double yy) noexcept {
+  const double z = y * y;
+  const double r =
+      0x1.5555555555555p-5 +
+      z * (-0x1.6c16c16c16c17p-10 +
+           z * (0x1.a01a01a01a01ap-16 +
+                z * (-0x1.27e4fb7789f5cp-22 +
+                     z * (0x1.1eed8eff8d898p-29 + z * (-0x1.93974a8c07c9dp-37 + z * 0x1.ae7f3e733b81fp-45)))));
+  const double hz = 0.5 * z;
+  const double w = 1.0 - hz;
+  return w + (((1.0 - w) - hz) + (z * z * r - y * yy));
+}
+
+// ---- float kernels (evaluated in double, |r| <= pi/4) ------------------------------------------------------------
+// Near-minimax (Chebyshev-fitted, mpmath) polynomials: sin 2^-35.6, cos 2^-31.8 relative on [-pi/4, pi/4].
+constexpr double ksinf(double r) noexcept {  // r * (1 + ...) keeps sin(-0) == -0
+  const double z = r * r;
+  return r * (1.0 + z * (-0x1.555555545e0acp-3 +
+                         z * (0x1.11110def2e1c9p-7 + z * (-0x1.a013a793b98cep-13 + z * 0x1.6dbe0838a06e9p-19))));
+}
+constexpr double kcosf(double r) noexcept {
+  const double z = r * r;
+  return 1.0 + z * (-0x1.fffffffab1da6p-2 +
+                    z * (0x1.55554cbb440f1p-5 + z * (-0x1.6c0e087f57eebp-10 + z * 0x1.9a6f2bb019f50p-16)));
+}
+
+// v with its sign flipped when flip != 0 (branch-free).
+constexpr double flip_sign(double v, int flip) noexcept {
+  return f64(to_bits(v) ^ (static_cast<std::uint64_t>(flip != 0) << 63));
+}
+
+struct reduced_f {
+  double r;
+  int n;
+};
+// |x| <= 2^20: two-part Cody-Waite in double; error about 2^-65 absolute.
+constexpr reduced_f reduce_f(double x) noexcept {
+  const double k = (x * two_over_pi + round_shift) - round_shift;
+  return {(x - k * pio2_1) - k * pio2_2f, static_cast<int>(k)};
+}
+
+constexpr double sin_from(const reduced& q) noexcept {
+  switch (q.n) {
+    case 0: return ksin(q.y, q.yy);
+    case 1: return kcos(q.y, q.yy);
+    case 2: return -ksin(q.y, q.yy);
+    default: return -kcos(q.y, q.yy);
+  }
+}
+constexpr double cos_from(const reduced& q) noexcept {
+  switch (q.n) {
+    case 0: return kcos(q.y, q.yy);
+    case 1: return -ksin(q.y, q.yy);
+    case 2: return -kcos(q.y, q.yy);
+    default: return ksin(q.y, q.yy);
+  }
+}
+
+// ---- atan2 cores -------------------------------------------------------------------------------------------------
+// Angle of (a + al, b + bl), a, b >= 0 finite, not both zero, then reflected for x < 0 (xneg) and y < 0 (yneg).
+// Octant reduction t = min/max, t = c + (t - c) with c = j/8 nearest, atan t = atan c + atan v,
+// v = (t - c) / (1 + t c), |v| <= 1/16, Taylor to v^13. Every step carries a low part, so the result is rounded
+// once (Muller, "Elementary Functions", ch. 6 and 11; the table method of Gal 1986).
+constexpr double atan2_core(double b, double bl, double a, double al, bool xneg, bool yneg) noexcept {
+  const bool swap = b > a;
+  if (swap) {
+    const double t1 = a, t2 = al;
+    a = b;
+    al = bl;
+    b = t1;
+    bl = t2;
+  }
+  const double th = b / a;
+  double tl = 0.0;  // (b + bl) / (a + al) - th; below 2^-900 its residual would underflow, and th is then exact enough
+  if (b >= 0x1p-900) {
+    const dd pa = two_prod(th, a);
+    tl = (((b - pa.hi) - pa.lo) + (bl - th * al)) / a;
+  }
+  const int j = static_cast<int>(th * 8.0 + 0.5);
+  double vh = th, vl = tl;
+  if (j != 0) {
+    const double c = 0.125 * j;
+    const double num = th - c;  // exact (Sterbenz)
+    const dd q = two_prod(th, c);
+    const dd den = two_sum(1.0, q.hi);
+    const double denl = den.lo + q.lo + tl * c;
+    vh = num / den.hi;
+    const dd pv = two_prod(vh, den.hi);
+    vl = (((num - pv.hi) - pv.lo) + (tl - vh * denl)) / den.hi;
+  }
+  const double z = vh * vh;
+  const double poly =
+      -0x1.5555555555555p-2 +
+      z * (0x1.999999999999ap-3 +
+           z * (-0x1.2492492492492p-3 + z * (0x1.c71c71c71c71cp-4 + z * (-0x1.745d1745d1746p-4 + z * 0x1.3b13b13b13b14p-4))));
+  const double tail = vh * z * poly + (vl - vl * z);  // atan(vh + vl) - vh
+  double kh = atan_tab_hi[j], kl = atan_tab_lo[j];
+  double sgn = 1.0;
+  if (swap) {
+    const dd k = dd_sub(pio2_hi, pio2_lo, kh, kl);
+    kh = k.hi;
+    kl = k.lo;
+    sgn = -sgn;
+  }
+  if (xneg) {
+    const dd k = dd_sub(pi_hi, pi_lo, kh, kl);
+    kh = k.hi;
+    kl = k.lo;
+    sgn = -sgn;
+  }
+  const dd h = two_sum(kh, sgn * vh);
+  const double res = h.hi + (h.lo + (kl + sgn * tail));
+  return yneg ? -res : res;
+}
+
+// Float version in plain double: relative error a few 2^-53, far below a float ULP. Branch-free quadrant fix-up:
+// angle = off[swap + 2 xneg] +- atan(t).
+inline constexpr double atan2_off[4] = {0.0, pio2_hi, pi_hi, pio2_hi};
+constexpr double atan2_core_f(double b, double a, bool xneg, bool yneg) noexcept {
+  const bool swap = b > a;
+  const double t = (swap ? a : b) / (swap ? b : a);
+  const int j = static_cast<int>(t * 8.0 + 0.5);
+  const double c = 0.125 * j;
+  const double v = (t - c) / (1.0 + t * c);
+  const double z = v * v;
+  const double r = atan_tab_hi[j] + (v + v * z * (-0x1.5555555555555p-2 + z * (0x1.999999999999ap-3 + z * -0x1.2492492492492p-3)));
+  const double q = atan2_off[static_cast<int>(swap) + 2 * static_cast<int>(xneg)] + flip_sign(r, swap != xneg);
+  return flip_sign(q, yneg);
+}
+
+// Shared special cases of atan2 (C99 Annex F.9.1.4). Returns true and sets out when handled.
+template <typename T>
+constexpr bool atan2_special(T y, T x, T pi_v, T pio2_v, T pio4_v, T three_pio4_v, T& out) noexcept {
+  if (is_nan(x)) { out = x; return true; }
+  if (is_nan(y)) { out = y; return true; }
+  const bool yneg = sign_bit(y);
+  const T ax = fabs(x), ay = fabs(y);
+  const T inf = std::numeric_limits<T>::infinity();
+  if (ay == T(0)) { out = with_sign(sign_bit(x) ? pi_v : T(0), yneg); return true; }
+  if (ax == T(0)) { out = with_sign(pio2_v, yneg); return true; }
+  if (ax == inf) {
+    out = with_sign(ay == inf ? (sign_bit(x) ? three_pio4_v : pio4_v) : (sign_bit(x) ? pi_v : T(0)), yneg);
+    return true;
+  }
+  if (ay == inf) { out = with_sign(pio2_v, yneg); return true; }
+  return false;
+}
+
+// 1 - x^2 as a double-double and its square root as a double-double, for |x| < 1.
+constexpr dd sqrt_one_minus_sq(double ax) noexcept {
+  dd w{0.0, 0.0};
+  if (ax >= 0.5) {
+    const double u = 1.0 - ax;  // exact
+    const dd v = two_sum(1.0, ax);  // exact
+    const dd p = two_prod(u, v.hi);
+    w = {p.hi, p.lo + u * v.lo};
+  } else {
+    const dd p = two_prod(ax, ax);
+    const dd d = two_sum(1.0, -p.hi);
+    w = {d.hi, d.lo - p.lo};
+  }
+  const double s = sqrt_any(w.hi);
+  const dd ss = two_prod(s, s);
+  return {s, (((w.hi - ss.hi) - ss.lo) + w.lo) / (2.0 * s)};
+}
+
+}  // namespace flt
+}  // namespace detail
+
+// ---- classification and elementary helpers -----------------------------------------------------------------------
+// Bit-exact, constexpr, any input (NaN included).
+constexpr bool isnan(float x) noexcept { return detail::flt::is_nan(x); }
+constexpr bool isnan(double x) noexcept { return detail::flt::is_nan(x); }
+constexpr bool isinf(float x) noexcept { return (detail::flt::to_bits(x) & 0x7fffffffu) == 0x7f800000u; }
+constexpr bool isinf(double x) noexcept {
+  return (detail::flt::to_bits(x) & 0x7fffffffffffffffull) == 0x7ff0000000000000ull;
+}
+constexpr bool isfinite(float x) noexcept { return (detail::flt::to_bits(x) & 0x7fffffffu) < 0x7f800000u; }
+constexpr bool isfinite(double x) noexcept {
+  return (detail::flt::to_bits(x) & 0x7fffffffffffffffull) < 0x7ff0000000000000ull;
+}
+// |x| by clearing the sign bit (abs(-0) == +0, abs(NaN) is a NaN with the sign cleared).
+constexpr float abs(float x) noexcept { return detail::flt::fabs(x); }
+constexpr double abs(double x) noexcept { return detail::flt::fabs(x); }
+// Magnitude of x with the sign bit of y (IEEE copySign; y may be a NaN or a signed zero).
+constexpr float copysign(float x, float y) noexcept {
+  return detail::flt::f32((detail::flt::to_bits(x) & 0x7fffffffu) | (detail::flt::to_bits(y) & 0x80000000u));
+}
+constexpr double copysign(double x, double y) noexcept {
+  return detail::flt::f64((detail::flt::to_bits(x) & 0x7fffffffffffffffull) |
+                          (detail::flt::to_bits(y) & 0x8000000000000000ull));
+}
+// min/max: a NaN argument is returned (NaN propagates, unlike fmin/fmax); for equal arguments (including +0 and -0)
+// a is returned.
+constexpr float min(float a, float b) noexcept { return isnan(a) ? a : isnan(b) ? b : (b < a ? b : a); }
+constexpr double min(double a, double b) noexcept { return isnan(a) ? a : isnan(b) ? b : (b < a ? b : a); }
+constexpr float max(float a, float b) noexcept { return isnan(a) ? a : isnan(b) ? b : (a < b ? b : a); }
+constexpr double max(double a, double b) noexcept { return isnan(a) ? a : isnan(b) ? b : (a < b ? b : a); }
+// clamp(v, lo, hi) for lo <= hi: lo if v < lo, hi if v > hi, else v. A NaN v is returned unchanged; a NaN bound
+// is ignored. If lo > hi the result is lo for v < lo, hi for v > hi (no undefined behaviour).
+constexpr float clamp(float v, float lo, float hi) noexcept { return v < lo ? lo : (hi < v ? hi : v); }
+constexpr double clamp(double v, double lo, double hi) noexcept { return v < lo ? lo : (hi < v ? hi : v); }
+
+// ---- sqrt, rsqrt -------------------------------------------------------------------------------------------------
+// sqrt: correctly rounded (IEEE) for every input: sqrt(-0) == -0, sqrt(x < 0) is NaN, sqrt(+inf) == +inf, NaN
+// propagates. Hardware instruction where available (x86 SSE2 sqrtss/sqrtsd, ARM VFP vsqrt, AArch64 fsqrt), else and
+// in constant evaluation a digit-by-digit integer square root (Muller, "Elementary Functions", ch. 2; the
+// restoring method). Measured: 0.500 ULP (float and double), bit-identical to IEEE sqrt on every tested input; the
+// integer path alone also over 1.2 million random bit patterns of every class.
+constexpr float sqrt(float x) noexcept { return detail::flt::sqrt_any(x); }
+constexpr double sqrt(double x) noexcept { return detail::flt::sqrt_any(x); }
+
+// rsqrt(x) = 1/sqrt(x). rsqrt(+0) == +inf, rsqrt(-0) == -inf, rsqrt(x < 0) is NaN, rsqrt(+inf) == +0, NaN
+// propagates. float: 1/sqrt in double, rounded once. double: x scaled to [1, 4), y0 = 1/sqrt, one Newton step with
+// the residual 1 - x*y0^2 computed by exact products (Markstein-style correction).
+// Measured worst error: float 0.500 ULP, double 0.500 ULP (bound asserted: 1 ULP).
+constexpr float rsqrt(float x) noexcept {
+  if (isnan(x)) return x;
+  if (x == 0.0f) return detail::flt::sign_bit(x) ? -std::numeric_limits<float>::infinity()
+                                                 : std::numeric_limits<float>::infinity();
+  if (x < 0.0f) return std::numeric_limits<float>::quiet_NaN();
+  if (isinf(x)) return 0.0f;
+  return static_cast<float>(1.0 / detail::flt::sqrt_any(static_cast<double>(x)));
+}
+constexpr double rsqrt(double x) noexcept {
+  using namespace detail::flt;
+  if (isnan(x)) return x;
+  if (x == 0.0) return sign_bit(x) ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  if (x < 0.0) return std::numeric_limits<double>::quiet_NaN();
+  if (isinf(x)) return 0.0;
+  int adj = 0;
+  if (x < 0x1p-1000) {
+    x *= 0x1p108;
+    adj = 54;
+  }
+  const int e = static_cast<int>(to_bits(x) >> 52) - 1023;
+  const int j = e >= 0 ? e / 2 : -((1 - e) / 2);  // floor(e / 2)
+  const double xm = f64(to_bits(x) - (static_cast<std::uint64_t>(static_cast<std::int64_t>(2 * j)) << 52));  // [1, 4)
+  const double y0 = 1.0 / sqrt_any(xm);
+  const dd p = two_prod(y0, y0);
+  const dd q = two_prod(xm, p.hi);
+  const double r = ((1.0 - q.hi) - q.lo) - xm * p.lo;
+  const double y = y0 + 0.5 * y0 * r;
+  return y * pow2(adj - j);
+}
+
+// ---- sin, cos, sincos --------------------------------------------------------------------------------------------
+// Domain: every finite x. float: |x| <= 2^20 two-part Cody-Waite reduction in double (Cody & Waite 1980), beyond
+// that Payne-Hanek (Payne & Hanek 1983) — accurate over the whole float range, not only the |x| <= 4096 the issue
+// requires; polynomial kernels in double. double: |x| <= pi/4 direct, |x| <= 2^20 three-part Cody-Waite, beyond that
+// Payne-Hanek; Taylor kernels using the reduction tail. sin(+-0) == +-0, sin/cos(+-inf) is NaN, NaN propagates.
+// sincos(x) == {sin(x), cos(x)} bit for bit (one reduction). Measured worst error (bound asserted: 2 ULP):
+//   float  sin 0.502, cos 0.502 ULP for |x| <= 4096; 0.500 / 0.500 ULP on random |x| up to FLT_MAX;
+//   double sin 0.757, cos 0.752 ULP for |x| <= 2^20; 0.729 / 0.756 ULP on random |x| up to DBL_MAX (including
+//   Muller's worst case for the reduction, 6381956970095103 * 2^797).
+// Speed (x86-64, tests/bench/math_float_bench.cpp): float sin/cos/sincos about 0.7x glibc's time, double about 1x.
+constexpr float sin(float x) noexcept {
+  using namespace detail::flt;
+  const double xd = x;
+  if (fabs(xd) <= 0x1p20) {
+    const reduced_f q = reduce_f(xd);
+    const double v[2] = {ksinf(q.r), kcosf(q.r)};  // both, then select: no data-dependent branch
+    return static_cast<float>(flip_sign(v[q.n & 1], q.n & 2));
+  }
+  if (is_nan(x)) return x;
+  if (isinf(x)) return std::numeric_limits<float>::quiet_NaN();
+  return static_cast<float>(sin_from(reduce_large(xd)));
+}
+constexpr float cos(float x) noexcept {
+  using namespace detail::flt;
+  const double xd = x;
+  if (fabs(xd) <= 0x1p20) {
+    const reduced_f q = reduce_f(xd);
+    const double v[2] = {kcosf(q.r), ksinf(q.r)};
+    return static_cast<float>(flip_sign(v[q.n & 1], (q.n + 1) & 2));
+  }
+  if (is_nan(x)) return x;
+  if (isinf(x)) return std::numeric_limits<float>::quiet_NaN();
+  return static_cast<float>(cos_from(reduce_large(xd)));
+}
+constexpr sin_cos<float> sincos(float x) noexcept {
+  using namespace detail::flt;
+  const double xd = x;
+  if (fabs(xd) <= 0x1p20) {
+    const reduced_f q = reduce_f(xd);
+    const double v[2] = {ksinf(q.r), kcosf(q.r)};
+    return {static_cast<float>(flip_sign(v[q.n & 1], q.n & 2)),
+            static_cast<float>(flip_sign(v[(q.n + 1) & 1], (q.n + 1) & 2))};
+  }
+  if (is_nan(x)) return {x, x};
+  if (isinf(x)) return {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN()};
+  const reduced q = reduce_large(xd);
+  return {static_cast<float>(sin_from(q)), static_cast<float>(cos_from(q))};
+}
+
+constexpr double sin(double x) noexcept {
+  using namespace detail::flt;
+  const double ax = fabs(x);
+  if (ax <= pio4_hi) return ax < 0x1p-27 ? x : ksin(x, 0.0);
+  if (!isfinite(x)) return is_nan(x) ? x : std::numeric_limits<double>::quiet_NaN();
+  return sin_from(reduce(x));
+}
+constexpr double cos(double x) noexcept {
+  using namespace detail::flt;
+  const double ax = fabs(x);
+  if (ax <= pio4_hi) return ax < 0x1p-27 ? 1.0 : kcos(x, 0.0);
+  if (!isfinite(x)) return is_nan(x) ? x : std::numeric_limits<double>::quiet_NaN();
+  return cos_from(reduce(x));
+}
+constexpr sin_cos<double> sincos(double x) noexcept {
+  using namespace detail::flt;
+  const double ax = fabs(x);
+  if (ax <= pio4_hi) return ax < 0x1p-27 ? sin_cos<double>{x, 1.0} : sin_cos<double>{ksin(x, 0.0), kcos(x, 0.0)};
+  if (!isfinite(x)) {
+    const double r = is_nan(x) ? x : std::numeric_limits<double>::quiet_NaN();
+    return {r, r};
+  }
+  const reduced q = reduce(x);
+  return {sin_from(q), cos_from(q)};
+}
+
+// ---- atan2, asin, acos -------------------------------------------------------------------------------------------
+// atan2(y, x) in [-pi, pi]; special values as C99 Annex F: atan2(+-0, +0) == +-0, atan2(+-0, -0) == +-pi,
+// atan2(+-0, x < 0) == +-pi, atan2(y != 0, +-0) == +-pi/2, atan2(+-inf, +inf) == +-pi/4, atan2(+-inf, -inf) ==
+// +-3pi/4, atan2(+-y, +inf) == +-0, atan2(+-y, -inf) == +-pi for finite y; NaN propagates. Algorithm: see
+// detail::flt::atan2_core (double) and atan2_core_f (float, in double). Measured worst error: float 0.500 ULP,
+// double 0.505 ULP (bound asserted: 2 ULP).
+constexpr float atan2(float y, float x) noexcept {
+  using namespace detail::flt;
+  float out = 0.0f;
+  if (atan2_special(y, x, pi_f, pio2_f, pio4_f, three_pio4_f, out)) return out;
+  return static_cast<float>(atan2_core_f(fabs(static_cast<double>(y)), fabs(static_cast<double>(x)), sign_bit(x),
+                                         sign_bit(y)));
+}
+constexpr double atan2(double y, double x) noexcept {
+  using namespace detail::flt;
+  double out = 0.0;
+  if (atan2_special(y, x, pi_hi, pio2_hi, pio4_hi, three_pio4, out)) return out;
+  double ax = fabs(x), ay = fabs(y);
+  if (ax < 0x1p-500 && ay < 0x1p-500) {  // keep the exact-product residuals away from underflow
+    ax *= 0x1p600;
+    ay *= 0x1p600;
+  }
+  return atan2_core(ay, 0.0, ax, 0.0, sign_bit(x), sign_bit(y));
+}
+
+// asin(x) in [-pi/2, pi/2], acos(x) in [0, pi], as atan2(x, sqrt(1 - x^2)) and atan2(sqrt(1 - x^2), x) with
+// 1 - x^2 formed exactly ((1 - |x|)(1 + |x|) near 1), so accurate up to |x| = 1. Outside [-1, 1] the argument is
+// clamped to the domain (asin(1.5) == pi/2, acos(1.5) == 0, acos(-1.5) == pi; <cmath> gives NaN — a deliberate
+// deviation, for the clamp(dot, -1, 1) that rounding otherwise needs). asin(+-0) == +-0, NaN propagates.
+// Measured worst error: asin float 0.500, double 0.503 ULP; acos float 0.500, double 0.500 ULP (bound: 2 ULP).
+constexpr float asin(float x) noexcept {
+  using namespace detail::flt;
+  if (is_nan(x)) return x;
+  const double xd = x, ax = fabs(xd);
+  if (ax >= 1.0) return with_sign(pio2_f, sign_bit(x));
+  return static_cast<float>(atan2_core_f(ax, sqrt_any(1.0 - xd * xd), false, sign_bit(x)));
+}
+constexpr float acos(float x) noexcept {
+  using namespace detail::flt;
+  if (is_nan(x)) return x;
+  if (x >= 1.0f) return 0.0f;
+  if (x <= -1.0f) return pi_f;
+  const double xd = x;
+  return static_cast<float>(atan2_core_f(sqrt_any(1.0 - xd * xd), fabs(xd), sign_bit(x), false));
+}
+constexpr double asin(double x) noexcept {
+  using namespace detail::flt;
+  if (is_nan(x)) return x;
+  const double ax = fabs(x);
+  if (ax >= 1.0) return with_sign(pio2_hi, sign_bit(x));
+  const dd s = sqrt_one_minus_sq(ax);
+  return atan2_core(ax, 0.0, s.hi, s.lo, false, sign_bit(x));
+}
+constexpr double acos(double x) noexcept {
+  using namespace detail::flt;
+  if (is_nan(x)) return x;
+  if (x >= 1.0) return 0.0;
+  if (x <= -1.0) return pi_hi;
+  const double ax = fabs(x);
+  const dd s = sqrt_one_minus_sq(ax);
+  return atan2_core(s.hi, s.lo, ax, 0.0, sign_bit(x), false);
+}
+
+}  // namespace qorient
+
+#endif
