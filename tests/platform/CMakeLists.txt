@@ -1,0 +1,36 @@
+# Platform (HID) tests, label platform. The fuzz target (label fuzz) needs QORIENT_BUILD_FUZZ and clang.
+add_library(qorient_hid_freestanding_check OBJECT freestanding_check.cpp)
+target_link_libraries(qorient_hid_freestanding_check PRIVATE qorient::hid_descriptor)
+target_compile_options(qorient_hid_freestanding_check PRIVATE ${QORIENT_WARNINGS} -ffreestanding -fno-exceptions
+  -fno-rtti)
+
+qorient_add_gtest(hid_descriptor_test SOURCES descriptor_test.cpp LIBS qorient::hid_sim LABELS platform)
+qorient_add_gtest(hid_report_test SOURCES report_test.cpp $<TARGET_OBJECTS:qorient_hid_freestanding_check>
+  LIBS qorient::hid_sim LABELS platform)
+qorient_add_gtest(hid_orient_sensor_test SOURCES orient_sensor_test.cpp LIBS qorient::hid_sim LABELS platform)
+qorient_add_gtest(hid_sim_test SOURCES sim_test.cpp LIBS qorient::hid_sim LABELS platform)
+qorient_add_gtest(hid_recording_test SOURCES recording_test.cpp LIBS qorient::hid_sim LABELS platform)
+qorient_add_gtest(hid_test SOURCES hid_test.cpp LIBS qorient::hid LABELS platform)
+if(TARGET qorient_hid_hidraw)
+  qorient_add_gtest(hid_hidraw_test SOURCES hidraw_test.cpp LIBS qorient::hid_hidraw LABELS platform)
+endif()
+if(TARGET qorient_hid_libusb)
+  qorient_add_gtest(hid_libusb_test SOURCES libusb_test.cpp LIBS qorient::hid_libusb LABELS platform)
+endif()
+qorient_add_gtest(hid_fuzz_corpus_test SOURCES fuzz/corpus_test.cpp LIBS qorient::hid_descriptor LABELS platform)
+
+if(QORIENT_BUILD_FUZZ)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_executable(hid_fuzz fuzz/hid_fuzz.cpp)
+    target_link_libraries(hid_fuzz PRIVATE qorient::hid_descriptor)
+    target_compile_options(hid_fuzz PRIVATE ${QORIENT_WARNINGS} -fsanitize=fuzzer,address,undefined
+      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    target_link_options(hid_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+    add_test(NAME hid_fuzz COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:hid_fuzz>
+      -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus -DWORK=${CMAKE_CURRENT_BINARY_DIR}/hid_fuzz_work
+      -DSECONDS=60 -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
+    set_tests_properties(hid_fuzz PROPERTIES LABELS fuzz TIMEOUT 180)
+  else()
+    message(WARNING "qorient: QORIENT_BUILD_FUZZ needs clang (libFuzzer); hid_fuzz not built")
+  endif()
+endif()
