@@ -5,6 +5,16 @@ if(QORIENT_FIRMWARE)
   return()
 endif()
 
+# The fuzz preset (clang) builds only the libFuzzer targets: gtest suites are the other presets' job.
+if(QORIENT_BUILD_FUZZ)
+  function(qorient_add_gtest name)
+  endfunction()
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/platform/CMakeLists.txt")
+    add_subdirectory(platform)
+  endif()
+  return()
+endif()
+
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 
