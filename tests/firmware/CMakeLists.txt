@@ -2,12 +2,20 @@
 # match them). In a cross build (toolchain/arm-*.cmake): images linked with -nostdlib and libgcc only, checked for
 # forbidden symbols and run under qemu-system-arm with semihosting (exit status = test result).
 set(fw_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(fw_example ${PROJECT_SOURCE_DIR}/platform/firmware/arcball-controller)
 
 if(NOT QORIENT_FIRMWARE)
   add_executable(qorient_fw_math_host math_selftest.cpp)
   target_link_libraries(qorient_fw_math_host PRIVATE qorient::qorient)
   target_compile_options(qorient_fw_math_host PRIVATE ${QORIENT_WARNINGS})
   add_test(NAME fw_math_host COMMAND qorient_fw_math_host)
+  # The example firmware (platform/firmware/arcball-controller), on the host.
+  add_executable(qorient_fw_arcball_host ${fw_example}/main.cpp)
+  target_include_directories(qorient_fw_arcball_host PRIVATE ${fw_dir} ${fw_example} ${PROJECT_SOURCE_DIR}/platform/include)
+  target_link_libraries(qorient_fw_arcball_host PRIVATE qorient::qorient)
+  target_compile_options(qorient_fw_arcball_host PRIVATE ${QORIENT_WARNINGS})
+  add_test(NAME fw_arcball_host COMMAND qorient_fw_arcball_host)
+  set_tests_properties(fw_arcball_host PROPERTIES LABELS "firmware" FAIL_REGULAR_EXPRESSION "MISMATCH|FAIL")
   set_tests_properties(fw_math_host PROPERTIES LABELS "firmware" FAIL_REGULAR_EXPRESSION "MISMATCH|FAIL")
   # Code size per function group on M0+/M4F; fails if the library puts anything in .data or .bss.
   find_program(QORIENT_ARM_CXX NAMES arm-none-eabi-g++)
@@ -64,6 +72,8 @@ function(qorient_add_firmware name)
 endfunction()
 
 qorient_add_firmware(fw_math_${fw_target} math_selftest.cpp)
+qorient_add_firmware(fw_arcball_${fw_target} ${fw_example}/main.cpp)
+target_include_directories(fw_arcball_${fw_target} PRIVATE ${fw_example} ${PROJECT_SOURCE_DIR}/platform/include)
 
 # Instruction counts: the plugin is a host shared library, built with the host C compiler.
 find_program(QORIENT_HOST_CC NAMES cc gcc clang)

@@ -3,7 +3,10 @@
 #define QORIENT_COST_ENTRIES_HPP
 
 #include <qorient/math.hpp>
+#include <qorient/arcball.hpp>
+#include <qorient/euler.hpp>
 #include <qorient/quat.hpp>
+#include <qorient/slerp.hpp>
 
 namespace cost {
 
@@ -100,6 +103,36 @@ __attribute__((noinline)) void quat_normalize_f() {
   g_fqo[3] = c.z;
 }
 
+template <typename T>
+__attribute__((noinline)) void quat_slerp() {
+  qio<T>::put(qorient::slerp(qio<T>::in_q(), qorient::normalize(qio<T>::in_r()).value, T(0.3)));
+}
+template <typename T>
+__attribute__((noinline)) void quat_to_euler() {
+  const auto e = qorient::to_euler(qio<T>::in_q(), qorient::euler_sequence::zyx, qorient::euler_frame::intrinsic);
+  qio<T>::out[0] = e.angles.first.raw();
+  qio<T>::out[1] = e.angles.second.raw();
+  qio<T>::out[2] = e.angles.third.raw();
+}
+// One arcball drag update (projection, rotation, composition) from a drag in progress.
+volatile std::int32_t g_px = 530, g_py = 490;
+template <typename T>
+__attribute__((noinline)) void arcball_update() {
+  static qorient::arcball<T, std::int32_t> ball(qorient::arcball_viewport<std::int32_t>::circle(512, 512, 400));
+  if (!ball.dragging()) (void)ball.begin({500, 500});
+  const qorient::quat<T> q = ball.drag({g_px, g_py}).value;
+  qio<T>::put(q);
+}
+__attribute__((noinline)) void arcball_update_f() {
+  static qorient::arcball<float, std::int32_t> ball(qorient::arcball_viewport<std::int32_t>::circle(512, 512, 400));
+  if (!ball.dragging()) (void)ball.begin({500, 500});
+  const qorient::quatf q = ball.drag({g_px, g_py}).value;
+  g_fqo[0] = q.w;
+  g_fqo[1] = q.x;
+  g_fqo[2] = q.y;
+  g_fqo[3] = q.z;
+}
+
 __attribute__((noinline)) void sqrt_f() { g_fout = qorient::sqrt(g_fa); }
 __attribute__((noinline)) void sin_f() { g_fout = qorient::sin(g_fa); }
 __attribute__((noinline)) void atan2_f() { g_fout = qorient::atan2(g_fa, g_fb); }
@@ -122,7 +155,12 @@ inline constexpr entry k_entries[] = {
       {"q2_30 quat normalize", quat_normalize<qorient::q2_30>},
       {"q2_14 quat product", quat_mul<qorient::q2_14>},
       {"q2_14 quat normalize", quat_normalize<qorient::q2_14>},
+      {"q2_30 slerp", quat_slerp<qorient::q2_30>},
+      {"q2_30 Euler ZYX from quat", quat_to_euler<qorient::q2_30>},
+      {"q2_30 arcball update", arcball_update<qorient::q2_30>},
+      {"q2_14 arcball update", arcball_update<qorient::q2_14>},
       {"float quat product", quat_mul_f},
+      {"float arcball update", arcball_update_f},
       {"float quat normalize", quat_normalize_f},
       {"float sqrt", sqrt_f},
       {"float sin", sin_f},
