@@ -1,0 +1,318 @@
+#include "cli.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string_view>
+
+#include <qorient/hid/hid.hpp>
+
+#ifndef QORIENT_HID_TOOL_VERSION
+#define QORIENT_HID_TOOL_VERSION "0.0.0"
+#endif
+
+namespace qorient_hid {
+namespace {
+
+const char* const usage_text =
+    "usage: qorient-hid COMMAND [OPTIONS] [ARGS]\n"
+    "\n"
+    "Commands:\n"
+    "  list                      HID devices with 2D input (and the simulated ones); --all: every device\n"
+    "  describe DEVICE           the parsed report descriptor as a table (--json, --hex)\n"
+    "  track [DEVICE]            stream arcball orientation updates; no DEVICE: a demo on the simulated mouse\n"
+    "  record DEVICE FILE        write the device's reports to FILE (hid-recorder format)\n"
+    "  replay FILE               print the decoded reports of a recording\n"
+    "\n"
+    "DEVICE: /dev/hidrawN or a libusb path (see list), VID:PID[:N] (hex), sim:PROFILE[:SCRIPT] (simulated device,\n"
+    "        e.g. sim:qemu-mouse:circle, sim:qemu-tablet:line+disconnect=20), rec:FILE (a recording)\n"
+    "\n"
+    "track options:\n"
+    "  --format jsonl|csv|text   output format (default: text on a terminal, jsonl otherwise)\n"
+    "  --rate HZ                 at most HZ updates per second of device time (default: every report)\n"
+    "  --scalar float|q2_30|q16_16   scalar type of the whole pipeline (default float)\n"
+    "  --compare                 run float and q2_30 side by side; print the angle between them\n"
+    "  --projection sphere|hyperbolic   arcball projection (default hyperbolic)\n"
+    "  --rule shoemake|shortest-arc     arcball rotation rule (default shoemake)\n"
+    "  --gain G                  shortest-arc rule: turn by G times the arc angle (default 1)\n"
+    "  --no-doubling             shoemake rule: turn by the arc angle, not twice it\n"
+    "  --incremental             compose per event (renormalised) instead of absolute within a drag\n"
+    "  --constrain x|y|z|nearest constrain drags to a view axis, or the nearest of x, y, z\n"
+    "  --euler SEQ               Euler sequence of the printed angles, any of the 12: ZYX (default), XYZ,\n"
+    "                            ZXZ, ...; upper case intrinsic, lower case extrinsic (zyx)\n"
+    "  --drag button:N|always|tip|in-range   when a drag is active (default: tip on digitizers, else button:1)\n"
+    "  --viewport WxH            virtual viewport in input units (default 1000x1000)\n"
+    "  --radius R                arcball radius in input units (default 400; centre: the viewport's)\n"
+    "  --cursor-gain G           relative devices: viewport units per count (default 1)\n"
+    "  --deadzone D              sticks: deadzone, fraction of full deflection (default 0.1)\n"
+    "  --stick-rate DEG          sticks: degrees per second at full deflection (default 180)\n"
+    "  --view                    live terminal view (wireframe cube), redrawn in place\n"
+    "  --view-once               one text frame of the final orientation, no escapes (for tests, logs)\n"
+    "  --svg FILE                write the final view as SVG\n"
+    "  --plot FILE               write an SVG plot of the quaternion and Euler angles over time\n"
+    "  --replay FILE             run on a recording (same as DEVICE rec:FILE)\n"
+    "  --realtime                simulated devices and recordings: pace the stream by the device clock\n"
+    "  --reconnect               wait for a lost device to come back and continue with the same orientation\n"
+    "  --max-reconnects N        give up (exit 3) after N reconnections\n"
+    "  --collection N            use the N-th 2D-input collection of the descriptor (default: the first)\n"
+    "  --duration S, --count N   stop after S seconds of device time / N reports\n"
+    "  --quiet                   no summary line on stderr\n"
+    "\n"
+    "record options: --count N, --duration S (default: until the device stops, or SIGINT)\n"
+    "replay options: --format jsonl|csv|text\n"
+    "list options: --all, --json, --no-sim\n"
+    "\n"
+    "Exit codes: 0 ok (also after SIGINT/SIGTERM), 1 runtime error, 2 usage error or unknown device,\n"
+    "            3 device lost or read error, 4 permission denied.\n"
+    "Data goes to stdout, diagnostics and the summary line to stderr.\n";
+
+int usage_error(const std::string& msg) {
+  std::fprintf(stderr, "qorient-hid: %s\n", msg.c_str());
+  std::fprintf(stderr, "usage: qorient-hid list|describe|track|record|replay [OPTIONS] (qorient-hid --help)\n");
+  return exit_usage;
+}
+
+bool parse_double(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (errno != 0 || end == nullptr || *end != '\0' || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
+bool parse_u64(const std::string& s, std::uint64_t& out) {
+  if (s.empty() || s.size() > 19) return false;
+  std::uint64_t v = 0;
+  for (char ch : s) {
+    if (ch < '0' || ch > '9') return false;
+    v = v * 10u + static_cast<std::uint64_t>(ch - '0');
+  }
+  out = v;
+  return true;
+}
+
+bool valid_euler(const std::string& s) {
+  if (s.size() != 3) return false;
+  const bool upper = s[0] >= 'X' && s[0] <= 'Z';
+  for (char ch : s) {
+    if (upper ? (ch < 'X' || ch > 'Z') : (ch < 'x' || ch > 'z')) return false;
+  }
+  return s[0] != s[1] && s[1] != s[2];
+}
+
+}  // namespace
+
+void print_usage(std::FILE* f) { std::fputs(usage_text, f); }
+
+int parse_cli(int argc, char** argv, cli& c) {
+  std::vector<std::string> a(argv + 1, argv + argc);
+  std::size_t i = 0;
+  auto value = [&](const std::string& opt, std::string& inline_val, bool has_inline, std::string& out) {
+    if (has_inline) {
+      out = inline_val;
+      return true;
+    }
+    if (i + 1 >= a.size()) return false;
+    out = a[++i];
+    (void)opt;
+    return true;
+  };
+  bool only_positionals = false;
+  for (; i < a.size(); ++i) {
+    std::string arg = a[i];
+    if (only_positionals || arg.size() < 2 || arg[0] != '-' || arg == "-") {
+      if (c.cmd == command::none) {
+        if (arg == "list") c.cmd = command::list;
+        else if (arg == "describe") c.cmd = command::describe;
+        else if (arg == "track") c.cmd = command::track;
+        else if (arg == "record") c.cmd = command::record;
+        else if (arg == "replay") c.cmd = command::replay;
+        else return usage_error("unknown command '" + arg + "'");
+      } else {
+        c.args.push_back(arg);
+      }
+      continue;
+    }
+    if (arg == "--") {
+      only_positionals = true;
+      continue;
+    }
+    std::string name = arg, inl;
+    bool has_inline = false;
+    const std::size_t eq = arg.find('=');
+    if (arg.rfind("--", 0) == 0 && eq != std::string::npos) {
+      name = arg.substr(0, eq);
+      inl = arg.substr(eq + 1);
+      has_inline = true;
+    }
+    std::string v;
+    auto need = [&]() {
+      if (!value(name, inl, has_inline, v)) {
+        usage_error("option " + name + " needs a value");
+        return false;
+      }
+      return true;
+    };
+    auto flag = [&]() {
+      if (has_inline) {
+        usage_error("option " + name + " takes no value");
+        return false;
+      }
+      return true;
+    };
+    if (name == "-h" || name == "--help") {
+      print_usage(stdout);
+      return exit_ok;
+    }
+    if (name == "-V" || name == "--version") {
+      std::printf("qorient-hid %s (HID backend: %s)\n", QORIENT_HID_TOOL_VERSION, qorient::hid::backend_name());
+      return exit_ok;
+    }
+    if (name == "--all" || name == "--json" || name == "--hex" || name == "--no-sim" || name == "--compare" ||
+        name == "--view" || name == "--view-once" || name == "--reconnect" || name == "--realtime" ||
+        name == "--quiet") {
+      if (!flag()) return exit_usage;
+      if (name == "--all") c.all = true;
+      if (name == "--json") c.json = true;
+      if (name == "--hex") c.hex = true;
+      if (name == "--no-sim") c.no_sim = true;
+      if (name == "--compare") c.compare = true;
+      if (name == "--view") c.view = true;
+      if (name == "--view-once") c.view_once = true;
+      if (name == "--reconnect") c.reconnect = true;
+      if (name == "--realtime") c.realtime = true;
+      if (name == "--quiet") c.quiet = true;
+      continue;
+    }
+    if (name == "--format") {
+      if (!need()) return exit_usage;
+      if (v == "jsonl") c.format = out_format::jsonl;
+      else if (v == "csv") c.format = out_format::csv;
+      else if (v == "text") c.format = out_format::text;
+      else return usage_error("--format must be jsonl, csv or text, not '" + v + "'");
+    } else if (name == "--rate") {
+      if (!need()) return exit_usage;
+      if (!parse_double(v, c.rate_hz) || c.rate_hz <= 0) return usage_error("--rate needs a positive number (Hz)");
+    } else if (name == "--scalar") {
+      if (!need()) return exit_usage;
+      if (v == "float") c.scalar = scalar_kind::f32;
+      else if (v == "q2_30") c.scalar = scalar_kind::q2_30;
+      else if (v == "q16_16") c.scalar = scalar_kind::q16_16;
+      else return usage_error("--scalar must be float, q2_30 or q16_16, not '" + v + "'");
+    } else if (name == "--projection") {
+      if (!need()) return exit_usage;
+      if (v == "sphere") c.arcball.projection = qorient::arcball_projection::sphere;
+      else if (v == "hyperbolic") c.arcball.projection = qorient::arcball_projection::hyperbolic;
+      else return usage_error("--projection must be sphere or hyperbolic, not '" + v + "'");
+    } else if (name == "--rule") {
+      if (!need()) return exit_usage;
+      if (v == "shoemake") c.arcball.rule = qorient::arcball_rule::shoemake;
+      else if (v == "shortest-arc" || v == "shortest_arc") c.arcball.rule = qorient::arcball_rule::shortest_arc;
+      else return usage_error("--rule must be shoemake or shortest-arc, not '" + v + "'");
+    } else if (name == "--gain") {
+      if (!need()) return exit_usage;
+      if (!parse_double(v, c.arcball.gain) || c.arcball.gain <= 0 || c.arcball.gain > 100)
+        return usage_error("--gain needs a number in (0, 100]");
+    } else if (name == "--constrain") {
+      if (!need()) return exit_usage;
+      if (v == "x") c.arcball.constrain = constrain_kind::x;
+      else if (v == "y") c.arcball.constrain = constrain_kind::y;
+      else if (v == "z") c.arcball.constrain = constrain_kind::z;
+      else if (v == "nearest") c.arcball.constrain = constrain_kind::nearest;
+      else if (v == "none") c.arcball.constrain = constrain_kind::none;
+      else return usage_error("--constrain must be x, y, z, nearest or none, not '" + v + "'");
+    } else if (name == "--euler") {
+      if (!need()) return exit_usage;
+      if (!valid_euler(v))
+        return usage_error("--euler needs one of the 12 sequences (ZYX, XYZ, ZXZ, ...; lower case: extrinsic), not '" +
+                           v + "'");
+      c.euler = v;
+    } else if (name == "--drag") {
+      if (!need()) return exit_usage;
+      if (v == "always") c.input.drag = drag_mode::always;
+      else if (v == "tip") c.input.drag = drag_mode::tip;
+      else if (v == "in-range") c.input.drag = drag_mode::in_range;
+      else if (v.rfind("button:", 0) == 0) {
+        std::uint64_t b = 0;
+        if (!parse_u64(v.substr(7), b) || b < 1 || b > 32) return usage_error("--drag button:N needs N in 1..32");
+        c.input.drag = drag_mode::button;
+        c.input.button = static_cast<int>(b);
+      } else {
+        return usage_error("--drag must be button:N, always, tip or in-range, not '" + v + "'");
+      }
+    } else if (name == "--viewport") {
+      if (!need()) return exit_usage;
+      const std::size_t x = v.find('x');
+      std::uint64_t w = 0, h = 0;
+      if (x == std::string::npos || !parse_u64(v.substr(0, x), w) || !parse_u64(v.substr(x + 1), h) || w == 0 ||
+          h == 0 || w > 1000000000u || h > 1000000000u)
+        return usage_error("--viewport needs WxH, positive integers, e.g. 1000x800");
+      c.input.viewport_w = static_cast<std::int32_t>(w);
+      c.input.viewport_h = static_cast<std::int32_t>(h);
+    } else if (name == "--radius") {
+      if (!need()) return exit_usage;
+      std::uint64_t r = 0;
+      if (!parse_u64(v, r) || r == 0 || r > 1000000000u) return usage_error("--radius needs a positive integer");
+      c.input.radius = static_cast<std::int32_t>(r);
+    } else if (name == "--no-doubling") {
+      if (!flag()) return exit_usage;
+      c.arcball.angle_doubling = false;
+    } else if (name == "--incremental") {
+      if (!flag()) return exit_usage;
+      c.arcball.update = qorient::arcball_update::incremental;
+    } else if (name == "--cursor-gain") {
+      if (!need()) return exit_usage;
+      if (!parse_double(v, c.input.cursor_gain) || c.input.cursor_gain < 1.0 / 65536 || c.input.cursor_gain > 1000)
+        return usage_error("--cursor-gain needs a number in [1/65536, 1000] (the cursor is kept in Q16)");
+    } else if (name == "--deadzone") {
+      if (!need()) return exit_usage;
+      if (!parse_double(v, c.input.deadzone) || c.input.deadzone < 0 || c.input.deadzone >= 1)
+        return usage_error("--deadzone needs a number in [0, 1)");
+    } else if (name == "--stick-rate") {
+      if (!need()) return exit_usage;
+      if (!parse_double(v, c.input.stick_rate_deg) || c.input.stick_rate_deg <= 0 || c.input.stick_rate_deg > 1e5)
+        return usage_error("--stick-rate needs a positive number (degrees per second)");
+    } else if (name == "--svg" || name == "--plot" || name == "--replay") {
+      if (!need()) return exit_usage;
+      if (v.empty()) return usage_error(name + " needs a file name");
+      (name == "--svg" ? c.svg : (name == "--plot" ? c.plot : c.replay_file)) = v;
+    } else if (name == "--max-reconnects" || name == "--collection" || name == "--count") {
+      if (!need()) return exit_usage;
+      std::uint64_t n = 0;
+      if (!parse_u64(v, n) || n > 1000000000u) return usage_error(name + " needs a non-negative integer");
+      if (name == "--max-reconnects") c.max_reconnects = static_cast<long>(n);
+      else if (name == "--collection") c.collection = static_cast<int>(n);
+      else c.count = n;
+    } else if (name == "--duration") {
+      if (!need()) return exit_usage;
+      if (!parse_double(v, c.duration_s) || c.duration_s <= 0) return usage_error("--duration needs a positive number (s)");
+    } else {
+      return usage_error("unknown option '" + arg + "'");
+    }
+  }
+  if (c.cmd == command::none) {
+    print_usage(stderr);
+    return exit_usage;
+  }
+  std::size_t lo = 0, hi = 0;
+  const char* what = "";
+  switch (c.cmd) {
+    case command::list: lo = 0; hi = 0; what = "list takes no arguments"; break;
+    case command::describe: lo = 1; hi = 1; what = "describe needs one DEVICE"; break;
+    case command::track: lo = 0; hi = 1; what = "track takes at most one DEVICE"; break;
+    case command::record: lo = 2; hi = 2; what = "record needs DEVICE and FILE"; break;
+    case command::replay: lo = 1; hi = 1; what = "replay needs one FILE"; break;
+    case command::none: break;
+  }
+  if (c.args.size() < lo || c.args.size() > hi) return usage_error(what);
+  if (c.cmd == command::track && !c.replay_file.empty() && !c.args.empty())
+    return usage_error("track: give a DEVICE or --replay FILE, not both");
+  if (c.view && c.view_once) return usage_error("--view and --view-once exclude each other");
+  return -1;
+}
+
+}  // namespace qorient_hid

@@ -1,0 +1,204 @@
+// qorient-hid list / describe.
+#include "describe.hpp"
+
+#include <qorient/hid/sim.hpp>
+
+#include <cstdio>
+#include <string>
+
+#include "device.hpp"
+
+namespace qorient_hid {
+
+namespace hid = qorient::hid;
+
+namespace {
+
+std::string vidpid(std::uint16_t v, std::uint16_t p) {
+  char b[16];
+  std::snprintf(b, sizeof b, "%04x:%04x", v, p);
+  return b;
+}
+
+bool interesting_usage(const hid::device_info& d) {
+  for (const auto& u : d.usages) {
+    const std::uint32_t full = hid::make_usage(u.first, u.second);
+    if (full == hid::usage::pointer || full == hid::usage::mouse || full == hid::usage::joystick ||
+        full == hid::usage::gamepad || u.first == hid::usage::page_digitizer || u.first == hid::usage::page_qorient)
+      return true;
+  }
+  return false;
+}
+
+struct listed {
+  hid::device_info info;
+  std::vector<std::string> caps;  // capability summaries
+  std::string note;               // why the descriptor could not be read
+};
+
+}  // namespace
+
+int run_list(const cli& c) {
+  std::vector<hid::device_info> devs = hid::merge_duplicates(hid::enumerate(0, 0, false));
+  if (!c.no_sim) {
+    for (hid::device_info& d : hid::sim::enumerate()) devs.push_back(std::move(d));
+  }
+  std::vector<listed> out;
+  for (const hid::device_info& d : devs) {
+    listed l{d, {}, {}};
+    hid::open_result r = hid::open(d.path);
+    if (r.st == hid::status::ok && r.dev) {
+      const auto p = parse_descriptor(r.dev->report_descriptor());
+      if (!p->result.ok()) {
+        l.note = std::string("descriptor: ") + hid::to_string(p->result.error);
+      } else {
+        for (std::size_t i = 0; i < p->cap_count; ++i) l.caps.push_back(capability_summary(p->desc(), p->caps[i]));
+      }
+    } else {
+      l.note = r.st == hid::status::permission_denied ? "no permission to read the descriptor (see docs/qorient-hid.md)"
+                                                      : std::string("cannot open: ") + hid::to_string(r.st);
+    }
+    const bool show = c.all || !l.caps.empty() || (!l.note.empty() && interesting_usage(d));
+    if (show) out.push_back(std::move(l));
+  }
+  if (c.json) {
+    std::printf("[");
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const listed& l = out[i];
+      std::printf("%s\n {\"path\":\"%s\",\"vid_pid\":\"%s\",\"backend\":\"%s\",\"manufacturer\":\"%s\",\"product\":\"%s\","
+                  "\"capabilities\":[",
+                  i ? "," : "", json_escape(l.info.path).c_str(), vidpid(l.info.vendor_id, l.info.product_id).c_str(),
+                  json_escape(l.info.backend).c_str(), json_escape(l.info.manufacturer).c_str(),
+                  json_escape(l.info.product).c_str());
+      for (std::size_t k = 0; k < l.caps.size(); ++k)
+        std::printf("%s\"%s\"", k ? "," : "", json_escape(l.caps[k]).c_str());
+      std::printf("]%s%s%s}", l.note.empty() ? "" : ",\"note\":\"", json_escape(l.note).c_str(),
+                  l.note.empty() ? "" : "\"");
+    }
+    std::printf("\n]\n");
+    return exit_ok;
+  }
+  std::printf("%-28s %-9s %-7s %s\n", "DEVICE", "VID:PID", "BACKEND", "NAME / 2D INPUT");
+  for (const listed& l : out) {
+    std::string name = l.info.manufacturer;
+    if (!l.info.product.empty()) name += (name.empty() ? "" : " ") + l.info.product;
+    std::printf("%-28s %-9s %-7s %s\n", l.info.path.c_str(), vidpid(l.info.vendor_id, l.info.product_id).c_str(),
+                l.info.backend.c_str(), name.c_str());
+    for (const std::string& s : l.caps) std::printf("%-46s %s\n", "", s.c_str());
+    if (!l.note.empty()) std::printf("%-46s (%s)\n", "", l.note.c_str());
+    if (l.caps.empty() && l.note.empty()) std::printf("%-46s (no 2D input)\n", "");
+  }
+  if (out.empty())
+    std::fprintf(stderr, c.all ? "qorient-hid: no HID devices found\n"
+                               : "qorient-hid: no HID devices with 2D input found (--all lists every device)\n");
+  return exit_ok;
+}
+
+namespace {
+
+const char* type_name(hid::report_type t) {
+  return t == hid::report_type::input ? "input" : (t == hid::report_type::output ? "output" : "feature");
+}
+
+std::string flags_text(std::uint16_t f) {
+  std::string s = (f & hid::flag_constant) ? "Cnst" : "Data";
+  s += (f & hid::flag_variable) ? ",Var" : ",Arr";
+  s += (f & hid::flag_relative) ? ",Rel" : ",Abs";
+  if (f & hid::flag_wrap) s += ",Wrap";
+  if (f & hid::flag_nonlinear) s += ",NLin";
+  if (f & hid::flag_no_preferred) s += ",NPrf";
+  if (f & hid::flag_null_state) s += ",Null";
+  return s;
+}
+
+}  // namespace
+
+int run_describe(const cli& c) {
+  int code = exit_ok;
+  const std::string spec = c.args.at(0);
+  auto dev = open_device(spec, code);
+  if (!dev) return code;
+  const hid::device_info& in = dev->info();
+  const std::vector<std::uint8_t>& bytes = dev->report_descriptor();
+  if (c.hex) {
+    std::printf("%s\n", hex_bytes(bytes).c_str());
+    return exit_ok;
+  }
+  const auto p = parse_descriptor(bytes);
+  const hid::report_descriptor& d = p->desc();
+  if (c.json) {
+    std::printf("{\"path\":\"%s\",\"vid_pid\":\"%s\",\"backend\":\"%s\",\"manufacturer\":\"%s\",\"product\":\"%s\",",
+                json_escape(in.path).c_str(), vidpid(in.vendor_id, in.product_id).c_str(),
+                json_escape(in.backend).c_str(), json_escape(in.manufacturer).c_str(), json_escape(in.product).c_str());
+    std::printf("\"descriptor\":\"%s\",\"parse\":\"%s\",\"report_ids\":%s,", hex_bytes(bytes).c_str(),
+                hid::to_string(p->result.error), d.uses_report_ids ? "true" : "false");
+    std::printf("\"collections\":[");
+    for (std::size_t i = 0; i < d.collection_count; ++i) {
+      const hid::collection& k = d.collections[i];
+      std::printf("%s{\"usage\":\"%s\",\"depth\":%u}", i ? "," : "", json_escape(usage_name(k.usage)).c_str(),
+                  static_cast<unsigned>(k.depth));
+    }
+    std::printf("],\"reports\":[");
+    for (std::size_t i = 0; i < d.report_count; ++i) {
+      std::printf("%s{\"type\":\"%s\",\"id\":%u,\"bits\":%u}", i ? "," : "", type_name(d.reports[i].type),
+                  static_cast<unsigned>(d.reports[i].id), static_cast<unsigned>(d.reports[i].bits));
+    }
+    std::printf("],\"fields\":[");
+    for (std::size_t i = 0; i < d.field_count; ++i) {
+      const hid::field& f = d.fields[i];
+      std::printf("%s{\"type\":\"%s\",\"report_id\":%u,\"usage\":\"%s\",\"flags\":\"%s\",\"logical\":[%lld,%lld],"
+                  "\"bit_offset\":%u,\"bit_size\":%u,\"count\":%u}",
+                  i ? "," : "", type_name(f.type), static_cast<unsigned>(f.report_id),
+                  json_escape(usage_name(f.usage)).c_str(), flags_text(f.flags).c_str(),
+                  static_cast<long long>(f.logical_min), static_cast<long long>(f.logical_max),
+                  static_cast<unsigned>(f.bit_offset), static_cast<unsigned>(f.bit_size),
+                  static_cast<unsigned>(f.count));
+    }
+    std::printf("],\"capabilities\":[");
+    for (std::size_t i = 0; i < p->cap_count; ++i)
+      std::printf("%s\"%s\"", i ? "," : "", json_escape(capability_summary(d, p->caps[i])).c_str());
+    std::printf("]}\n");
+    return p->result.ok() ? exit_ok : exit_failure;
+  }
+  std::printf("device      %s\n", in.path.c_str());
+  std::printf("vid:pid     %s\n", vidpid(in.vendor_id, in.product_id).c_str());
+  std::printf("name        %s%s%s\n", in.manufacturer.c_str(), in.manufacturer.empty() ? "" : " ", in.product.c_str());
+  std::printf("backend     %s\n", in.backend.c_str());
+  std::printf("descriptor  %zu bytes, %s%s\n", bytes.size(), p->result.ok() ? "parsed" : "PARSE ERROR: ",
+              p->result.ok() ? "" : hid::to_string(p->result.error));
+  if (!p->result.ok()) {
+    std::printf("            at byte %zu\n", p->result.offset);
+    return exit_failure;
+  }
+  std::printf("report IDs  %s\n", d.uses_report_ids ? "yes" : "no");
+  std::printf("\nreports\n");
+  for (std::size_t i = 0; i < d.report_count; ++i)
+    std::printf("  %-8s id %-3u %4u bits (%u bytes)\n", type_name(d.reports[i].type),
+                static_cast<unsigned>(d.reports[i].id), static_cast<unsigned>(d.reports[i].bits),
+                static_cast<unsigned>((d.reports[i].bits + 7u) / 8u));
+  std::printf("\ncollections\n");
+  for (std::size_t i = 0; i < d.collection_count; ++i) {
+    const hid::collection& k = d.collections[i];
+    std::printf("  %*s%s\n", 2 * k.depth, "", usage_name(k.usage).c_str());
+  }
+  std::printf("\nfields\n  %-7s %-3s %-22s %-18s %-24s %-7s %s\n", "type", "id", "usage", "flags", "logical", "bits",
+              "offset");
+  for (std::size_t i = 0; i < d.field_count; ++i) {
+    const hid::field& f = d.fields[i];
+    std::string use = (f.flags & hid::flag_constant) ? "(padding)" : usage_name(f.usage);
+    if (!(f.flags & hid::flag_variable) && !(f.flags & hid::flag_constant) && f.usage_max != f.usage)
+      use += " .. " + usage_name(f.usage_max);
+    const std::string logical = std::to_string(f.logical_min) + ".." + std::to_string(f.logical_max);
+    const std::string bits = std::to_string(f.bit_size) + (f.count > 1 ? "x" + std::to_string(f.count) : "");
+    std::printf("  %-7s %-3u %-22s %-18s %-24s %-7s %u\n", type_name(f.type), static_cast<unsigned>(f.report_id),
+                use.c_str(), flags_text(f.flags).c_str(), logical.c_str(), bits.c_str(),
+                static_cast<unsigned>(f.bit_offset));
+  }
+  std::printf("\n2D input\n");
+  if (p->cap_count == 0) std::printf("  none\n");
+  for (std::size_t i = 0; i < p->cap_count; ++i)
+    std::printf("  [%zu] %s\n", i, capability_summary(d, p->caps[i]).c_str());
+  return exit_ok;
+}
+
+}  // namespace qorient_hid

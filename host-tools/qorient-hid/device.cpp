@@ -1,0 +1,151 @@
+#include "device.hpp"
+
+#include <qorient/hid/report.hpp>
+
+#include <cstdio>
+
+#include "cli.hpp"
+
+namespace qorient_hid {
+
+namespace hid = qorient::hid;
+
+std::unique_ptr<parsed_descriptor> parse_descriptor(const std::vector<std::uint8_t>& bytes) {
+  auto p = std::make_unique<parsed_descriptor>();
+  p->result = p->table.parse(bytes.data(), bytes.size());
+  if (p->result.ok()) p->cap_count = hid::find_capabilities(p->table.desc, p->caps, max_caps);
+  return p;
+}
+
+int open_failure_code(hid::status st) {
+  switch (st) {
+    case hid::status::not_found:
+    case hid::status::invalid_argument: return exit_usage;
+    case hid::status::permission_denied: return exit_permission;
+    default: return exit_failure;
+  }
+}
+
+std::unique_ptr<hid::device> open_device(const std::string& spec, int& code) {
+  hid::open_result r = hid::open(spec);
+  if (r.st != hid::status::ok || !r.dev) {
+    std::string msg = r.error.empty() ? std::string(hid::to_string(r.st)) : r.error;
+    if (r.st == hid::status::permission_denied && msg.find("udev") == std::string::npos)
+      msg += "\n" + hid::permission_message(spec);
+    std::fprintf(stderr, "qorient-hid: %s: %s\n", spec.c_str(), msg.c_str());
+    if (r.st == hid::status::not_found || r.st == hid::status::invalid_argument)
+      std::fprintf(stderr, "qorient-hid: see 'qorient-hid list' for devices, 'qorient-hid --help' for device strings\n");
+    code = open_failure_code(r.st == hid::status::ok ? hid::status::io_error : r.st);
+    return nullptr;
+  }
+  code = exit_ok;
+  return std::move(r.dev);
+}
+
+std::string usage_name(std::uint32_t u) {
+  const std::uint16_t page = hid::usage_page_of(u), id = hid::usage_id_of(u);
+  if (page == hid::usage::page_button) return "Button " + std::to_string(id);
+  switch (u) {
+    case hid::usage::pointer: return "Pointer";
+    case hid::usage::mouse: return "Mouse";
+    case hid::usage::joystick: return "Joystick";
+    case hid::usage::gamepad: return "Gamepad";
+    case 0x00010006u: return "Keyboard";
+    case hid::usage::x: return "X";
+    case hid::usage::y: return "Y";
+    case hid::usage::z: return "Z";
+    case hid::usage::rx: return "Rx";
+    case hid::usage::ry: return "Ry";
+    case hid::usage::rz: return "Rz";
+    case hid::usage::wheel: return "Wheel";
+    case hid::usage::hat_switch: return "Hat switch";
+    case hid::usage::ac_pan: return "AC Pan";
+    case 0x000C0001u: return "Consumer Control";
+    case hid::usage::tip_switch: return "Tip Switch";
+    case hid::usage::in_range: return "In Range";
+    case hid::usage::contact_id: return "Contact Identifier";
+    case hid::usage::tip_pressure: return "Tip Pressure";
+    case 0x000D0001u: return "Digitizer";
+    case 0x000D0002u: return "Pen";
+    case 0x000D0020u: return "Stylus";
+    case 0x000D0004u: return "Touch Screen";
+    case 0x000D0005u: return "Touch Pad";
+    case hid::usage::orient_sensor: return "qorient Orientation Sensor";
+    case hid::usage::orient_sequence: return "qorient Sequence";
+    case hid::usage::orient_w: return "qorient W";
+    case hid::usage::orient_w + 1: return "qorient X";
+    case hid::usage::orient_w + 2: return "qorient Y";
+    case hid::usage::orient_w + 3: return "qorient Z";
+    default: break;
+  }
+  char b[32];
+  std::snprintf(b, sizeof b, "0x%04x:0x%04x", page, id);
+  return b;
+}
+
+std::string capability_summary(const hid::report_descriptor& d, const hid::capability& c) {
+  std::string s = hid::to_string(c.kind);
+  s += ":";
+  auto range = [&](int idx) {
+    const hid::value_range r = hid::effective_range(d.fields[idx]);
+    return std::to_string(r.lo) + ".." + std::to_string(r.hi);
+  };
+  if (c.kind == hid::device_kind::orientation) {
+    s += " quaternion w x y z (q2_30)";
+    if (c.sequence != hid::no_field) s += ", sequence";
+  } else if (c.x != hid::no_field) {
+    const bool stick = c.kind == hid::device_kind::joystick || c.kind == hid::device_kind::gamepad;
+    s += c.relative ? " relative X/Y " : (stick ? " stick X/Y " : " absolute X/Y ");
+    s += range(c.x);
+    if (range(c.y) != range(c.x)) s += " / " + range(c.y);
+  }
+  int nb = 0;
+  for (std::size_t b = 0; b < hid::max_buttons; ++b)
+    if (c.buttons[b] != hid::no_field) ++nb;
+  if (nb > 0) s += ", " + std::to_string(nb) + (nb == 1 ? " button" : " buttons");
+  if (c.wheel != hid::no_field) s += ", wheel";
+  if (c.pan != hid::no_field) s += ", pan";
+  if (c.z != hid::no_field) s += ", Z";
+  if (c.rx != hid::no_field && c.ry != hid::no_field) s += ", second stick Rx/Ry";
+  if (c.rz != hid::no_field) s += ", Rz";
+  if (c.hat != hid::no_field) s += ", hat";
+  if (c.tip != hid::no_field) s += ", tip switch";
+  if (c.in_range != hid::no_field) s += ", in range";
+  if (c.pressure != hid::no_field) s += ", pressure";
+  if (c.contact != hid::no_field) s += ", contact id";
+  if (d.uses_report_ids && (c.x != hid::no_field || c.quat[0] != hid::no_field))
+    s += ", report ID " + std::to_string(d.fields[c.x != hid::no_field ? c.x : c.quat[0]].report_id);
+  return s;
+}
+
+std::string hex_bytes(const std::vector<std::uint8_t>& b) {
+  std::string s;
+  char t[4];
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    std::snprintf(t, sizeof t, "%02x", b[i]);
+    if (i) s += ' ';
+    s += t;
+  }
+  return s;
+}
+
+std::string json_escape(const std::string& s) {
+  std::string o;
+  for (char ch : s) {
+    const auto u = static_cast<unsigned char>(ch);
+    if (ch == '"') o += "\\\"";
+    else if (ch == '\\') o += "\\\\";
+    else if (ch == '\n') o += "\\n";
+    else if (ch == '\t') o += "\\t";
+    else if (u < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", u);
+      o += b;
+    } else {
+      o += ch;
+    }
+  }
+  return o;
+}
+
+}  // namespace qorient_hid

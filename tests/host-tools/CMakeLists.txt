@@ -1,0 +1,10 @@
+# qorient-hid end-to-end tests (label host-tools): the real binary against the simulated devices and the
+# committed recordings in data/.
+if(TARGET qorient-hid)
+  qorient_add_gtest(qorient_hid_tool_test
+    SOURCES qorient_hid_test.cpp tool_support.cpp reference.cpp
+    LIBS qorient::hid util
+    LABELS host-tools)
+  target_compile_definitions(qorient_hid_tool_test PRIVATE QORIENT_HID_BIN="$<TARGET_FILE:qorient-hid>")
+  add_dependencies(qorient_hid_tool_test qorient-hid)
+endif()

@@ -1,0 +1,48 @@
+// Support for the qorient-hid tests: running the real binary (pipes or a pseudo-terminal), a small JSON parser,
+// an XML well-formedness check, CSV splitting.
+#ifndef QORIENT_TESTS_HOST_TOOLS_TOOL_SUPPORT_HPP
+#define QORIENT_TESTS_HOST_TOOLS_TOOL_SUPPORT_HPP
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace tool_test {
+
+struct run_result {
+  int code = -1;  // exit status; 128 + N when killed by signal N; -1 on timeout
+  std::string out, err;
+};
+
+// Runs the qorient-hid binary with args. signal_after_ms >= 0: sends sig that long after the start.
+// as_nobody: when running as root, the child drops to uid/gid 65534 first.
+run_result run(const std::vector<std::string>& args, int timeout_ms = 30000, int signal_after_ms = -1,
+               int sig = 2, bool as_nobody = false);
+// The same on a pseudo-terminal (stdout and stderr both go to it).
+run_result run_pty(const std::vector<std::string>& args, int timeout_ms = 30000);
+
+std::vector<std::string> lines(const std::string& text);
+std::vector<std::string> split_csv(const std::string& line);
+std::string read_file(const std::string& path);
+std::string temp_path(const std::string& name);
+
+struct json {
+  enum kind_t { null_v, bool_v, number_v, string_v, array_v, object_v } kind = null_v;
+  bool b = false;
+  double num = 0;
+  std::string str;
+  std::vector<json> arr;
+  std::vector<std::pair<std::string, json>> obj;
+  [[nodiscard]] const json* get(const std::string& key) const;
+};
+// Strict RFC 8259 parse of one value (whitespace around it allowed); false with a message on error.
+bool parse_json(const std::string& text, json& out, std::string& error);
+
+// Well-formed XML (one root element, balanced tags, quoted attributes, known entities); false with a message.
+bool xml_well_formed(const std::string& text, std::string& error);
+
+}  // namespace tool_test
+
+#endif
