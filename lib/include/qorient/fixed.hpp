@@ -248,11 +248,12 @@ struct scalar_traits<fixed<S, I, F>, void> {
   static constexpr type one() noexcept { return type(1); }
 };
 
-// Quaternion code needs 1.0 exactly: call this in templates that require it.
+// Quaternion code needs 1.0 exactly: call this in templates that require it (a no-op for float and double).
 template <typename T>
 constexpr void require_unit_range() noexcept {
-  static_assert(!is_fixed<T>::value || scalar_traits<T>::type::int_bits >= 2,
-                "qorient: this needs 1.0 exactly; q1_15 / q1_31 cannot hold it: use q2_14 / q2_30");
+  if constexpr (is_fixed<T>::value) {
+    static_assert(T::int_bits >= 2, "qorient: this needs 1.0 exactly; q1_15 / q1_31 cannot hold it: use q2_14 / q2_30");
+  }
 }
 
 }  // namespace qorient

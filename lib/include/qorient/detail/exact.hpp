@@ -1,0 +1,211 @@
+// Helpers shared by the rotation headers (vec, mat, quat, rodrigues, euler): sums of products that fixed point
+// rounds once, exact hypot and normalisation on the raw integers, and angle arithmetic that wraps to (-pi, pi]
+// without overflowing the fixed angle formats. Float and double take the plain arithmetic.
+#ifndef QORIENT_DETAIL_EXACT_HPP
+#define QORIENT_DETAIL_EXACT_HPP
+
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include <qorient/fixed.hpp>
+#include <qorient/math.hpp>
+#include <qorient/scalar.hpp>
+
+namespace qorient {
+namespace detail {
+
+template <typename T>
+constexpr bool fixed_v = scalar_traits<T>::is_fixed;
+
+// require_unit_range<T>() for fixed T only (it names T::int_bits, which float lacks).
+template <typename T>
+constexpr bool check_unit_range() noexcept {
+  if constexpr (fixed_v<T>) require_unit_range<T>();
+  return true;
+}
+
+template <typename T>
+constexpr T sp2(T a0, T b0, T a1, T b1) noexcept {
+  if constexpr (fixed_v<T>) {
+    return sum_products(a0, b0, a1, b1);
+  } else {
+    return a0 * b0 + a1 * b1;
+  }
+}
+// a0*b0 - a1*b1 (float: without the negation of an operand, which compilers do not always fold).
+template <typename T>
+constexpr T dp2(T a0, T b0, T a1, T b1) noexcept {
+  if constexpr (fixed_v<T>) {
+    return sum_products(a0, b0, -a1, b1);
+  } else {
+    return a0 * b0 - a1 * b1;
+  }
+}
+template <typename T>
+constexpr T sp3(T a0, T b0, T a1, T b1, T a2, T b2) noexcept {
+  if constexpr (fixed_v<T>) {
+    return sum_products(a0, b0, a1, b1, a2, b2);
+  } else {
+    return a0 * b0 + a1 * b1 + a2 * b2;
+  }
+}
+template <typename T>
+constexpr T sp4(T a0, T b0, T a1, T b1, T a2, T b2, T a3, T b3) noexcept {
+  if constexpr (fixed_v<T>) {
+    return sum_products(a0, b0, a1, b1, a2, b2, a3, b3);
+  } else {
+    return a0 * b0 + a1 * b1 + a2 * b2 + a3 * b3;
+  }
+}
+
+// Sum of the squares of N raw values, exact; false when it does not fit 64 bits (the root is then >= 2^32, beyond
+// every 32-bit storage).
+template <unsigned N>
+constexpr bool raw_square_sum(const std::int64_t (&r)[N], std::uint64_t* out) noexcept {
+  std::uint64_t acc = 0;
+  for (unsigned i = 0; i < N; ++i) {
+    const std::uint64_t a = uabs(r[i]);
+    const std::uint64_t sq = a * a;  // a <= 2^31
+    if (acc > std::numeric_limits<std::uint64_t>::max() - sq) return false;
+    acc += sq;
+  }
+  *out = acc;
+  return true;
+}
+
+// sqrt(sum of squares), correctly rounded for fixed point (exact integer sum, integer square root); plain
+// sqrt(sum) for float (no overflow guard: |components| < 1e19 for float).
+template <typename T, typename... Ts>
+constexpr T hypot_n(T a, Ts... rest) noexcept {
+  if constexpr (fixed_v<T>) {
+    using S = decltype(a.raw());
+    const std::int64_t r[] = {static_cast<std::int64_t>(a.raw()), static_cast<std::int64_t>(rest.raw())...};
+    std::uint64_t s = 0;
+    if (!raw_square_sum(r, &s)) return T::max_value();
+    return T::from_raw(saturate<S>(static_cast<std::int64_t>(isqrt_round(s))));
+  } else {
+    T acc = a * a;
+    ((acc += rest * rest), ...);
+    return sqrt(acc);
+  }
+}
+
+// Scale N raw fixed values (fraction bits frac <= 31) to unit length: r[i] * 2^frac / |r|, rounded.
+// Error <= 0.75 LSB (final rounding 0.5 + the 32-bit divisor 0.25). emit(i, raw) receives each result. Returns
+// false (emit not called) when all are
+// zero. The raws are first shifted so that the largest has 31 bits (exact for |r| < 2^31, i.e. every 32-bit raw
+// but lowest()), then |r| is taken to 34 bits (integer root plus one Newton correction) and each component is
+// one 64-bit division.
+template <unsigned N, typename Emit>
+constexpr bool normalize_raw(const std::int64_t (&r)[N], unsigned frac, Emit emit) noexcept {
+  u64 m = 0;
+  for (unsigned i = 0; i < N; ++i) m = uabs(r[i]) > m ? uabs(r[i]) : m;
+  if (m == 0) return false;
+  const int shift = 31 - (64 - static_cast<int>(leading_zeros(m)));
+  // r[i] scaled by 2^shift (rounded when shift < 0): the largest then has 31 bits. No arrays (no memset/memcpy
+  // calls in freestanding builds): the scaled values are recomputed in the second loop.
+  auto scaled = [shift](std::int64_t v) constexpr noexcept -> u64 {
+    const u64 a = uabs(v);
+    return shift >= 0 ? a << static_cast<unsigned>(shift)
+                      : (a + (u64(1) << static_cast<unsigned>(-shift - 1))) >> static_cast<unsigned>(-shift);
+  };
+  u64 s = 0;
+  for (unsigned i = 0; i < N; ++i) s += scaled(r[i]) * scaled(r[i]);  // each < 2^62, N <= 4: s < 2^64
+  u64 rem = 0;
+  const u64 root = isqrt_floor(s, &rem);               // in [2^30, 2^32)
+  const u64 d = 4 * root + (2 * rem + root / 2) / root;  // 4 sqrt(s) to +-1 (rem <= 2 root), in [2^32, 2^34)
+  for (unsigned i = 0; i < N; ++i) {
+    const u64 q = ((scaled(r[i]) << (frac + 2)) + d / 2) / d;  // scaled < 2^31, frac <= 31: fits
+    emit(i, r[i] < 0 ? -static_cast<std::int64_t>(q) : static_cast<std::int64_t>(q));
+  }
+  return true;
+}
+
+// sin and cos of theta / 2 in T. Fixed: the raw angle read with one more fraction bit is exactly theta / 2.
+template <typename T>
+constexpr sin_cos<T> half_sincos(angle_t<T> theta) noexcept {
+  if constexpr (fixed_v<T>) {
+    using A = angle_t<T>;
+    using H = fixed<typename fixed_info<A>::storage, typename A::intermediate_type, fixed_info<A>::frac + 1>;
+    return sincos_as<T>(H::from_raw(theta.raw()));
+  } else {
+    return sincos(theta * T(0.5));
+  }
+}
+
+// a + b wrapped to (-pi, pi] for a, b in [-pi, pi] (fixed: computed in 64 bits, no saturation).
+template <typename A>
+constexpr A angle_add(A a, A b) noexcept {
+  if constexpr (fixed_v<A>) {
+    using S = typename fixed_info<A>::storage;
+    const std::int64_t pi = scalar_traits<A>::pi().raw();
+    std::int64_t r = static_cast<std::int64_t>(a.raw()) + static_cast<std::int64_t>(b.raw());
+    if (r > pi) r -= 2 * pi;
+    if (r <= -pi) r += 2 * pi;
+    return A::from_raw(saturate<S>(r));
+  } else {
+    const A pi = scalar_traits<A>::pi();
+    A r = a + b;
+    if (r > pi) r -= scalar_traits<A>::two_pi();
+    if (r <= -pi) r += scalar_traits<A>::two_pi();
+    return r;
+  }
+}
+template <typename A>
+constexpr A angle_sub(A a, A b) noexcept {
+  return angle_add(a, -b);
+}
+
+// 2 * a for a in [0, pi/2] (or [-pi/2, pi/2]): exact in fixed (fits the angle format).
+template <typename A>
+constexpr A angle_twice(A a) noexcept {
+  return a + a;
+}
+
+// 1 / sqrt(t) for t > 0: fixed point correctly rounded (rsqrt); float and double as a division by the hardware
+// square root (two roundings, <= 1.5 ULP), which is several times cheaper than the library's correctly rounded
+// float rsqrt on hosts and FPUs.
+template <typename T>
+constexpr T inv_sqrt(T t) noexcept {
+  if constexpr (fixed_v<T>) {
+    return rsqrt(t);
+  } else {
+    return T(1) / sqrt(t);
+  }
+}
+
+// The Hamilton product of float quaternions (w, x, y, z) with GCC/Clang vector extensions (SSE/NEON on hosts,
+// plain scalar code where the target has no SIMD), as four lane-wise products of shuffled operands:
+//   r = (a b_wwww - a_zzxy b_zyzx) + sign_w(a_xwww b_xxyz + a_yyzx b_yzxy),  sign_w flipping lane w by xor,
+// the scheme of Eigen's SSE quaternion product. quat.hpp's scalar float formula uses the same operations in the
+// same order, so both give bit-identical results (unless the compiler contracts products into FMAs).
+#if defined(__GNUC__) || defined(__clang__)
+#define QORIENT_DETAIL_VECTOR_EXT 1
+typedef float v4f_t __attribute__((vector_size(16)));
+typedef std::int32_t v4i_t __attribute__((vector_size(16)));
+template <typename Q>
+inline Q quat_mul_v4f(const Q& qa, const Q& qb) noexcept {
+  static_assert(sizeof(Q) == sizeof(v4f_t), "four packed floats");
+  const v4f_t a = __builtin_bit_cast(v4f_t, qa), b = __builtin_bit_cast(v4f_t, qb);
+  const v4i_t sign_w{std::numeric_limits<std::int32_t>::lowest(), 0, 0, 0};  // the sign bit of lane w
+  const v4f_t p1 = a * __builtin_shufflevector(b, b, 0, 0, 0, 0);
+  const v4f_t p2 = __builtin_shufflevector(a, a, 1, 0, 0, 0) * __builtin_shufflevector(b, b, 1, 1, 2, 3);
+  const v4f_t p3 = __builtin_shufflevector(a, a, 2, 2, 3, 1) * __builtin_shufflevector(b, b, 2, 3, 1, 2);
+  const v4f_t p4 = __builtin_shufflevector(a, a, 3, 3, 1, 2) * __builtin_shufflevector(b, b, 3, 2, 3, 1);
+  const v4f_t r = (p1 - p4) + reinterpret_cast<v4f_t>(reinterpret_cast<v4i_t>(p2 + p3) ^ sign_w);
+  return __builtin_bit_cast(Q, r);
+}
+#endif
+
+// Clamp a scalar into [-1, 1].
+template <typename T>
+constexpr T clamp_unit(T v) noexcept {
+  const T one = scalar_traits<T>::one();
+  return v > one ? one : v < -one ? -one : v;
+}
+
+}  // namespace detail
+}  // namespace qorient
+
+#endif
