@@ -1,4 +1,9 @@
-# Accuracy reports (not tests): each qorient_accuracy_* prints one markdown section of docs/accuracy.md.
-# Regenerate the page: tests/accuracy/make-accuracy-md build/release > docs/accuracy.md
-add_executable(qorient_accuracy_math math_accuracy.cpp)
-target_link_libraries(qorient_accuracy_math PRIVATE qorient::qorient)
+# Accuracy tools: each prints a markdown section of docs/accuracy.md (run them from a Release build).
+add_executable(qorient_accuracy_rotation rotation_accuracy.cpp)
+target_link_libraries(qorient_accuracy_rotation PRIVATE qorient::qorient)
+target_compile_options(qorient_accuracy_rotation PRIVATE ${QORIENT_WARNINGS})
+add_executable(qorient_accuracy_arcball arcball_accuracy.cpp)
+target_link_libraries(qorient_accuracy_arcball PRIVATE qorient::qorient)
+add_executable(qorient_accuracy_interp interp_accuracy.cpp)
+target_link_libraries(qorient_accuracy_interp PRIVATE qorient::qorient)
+target_compile_options(qorient_accuracy_interp PRIVATE ${QORIENT_WARNINGS})

@@ -1,0 +1,86 @@
+// Cyclic Jacobi eigenvalue sweeps for small symmetric matrices (N = 3, 4), heap-free, generic over float, double
+// and fixed point (Golub & Van Loan, "Matrix Computations", 4th ed., section 8.5). Each rotation angle comes from
+// atan2 (no tan/sqrt formula that would overflow a fixed format), its half-angle sine and cosine from sincos.
+#ifndef QORIENT_DETAIL_JACOBI_HPP
+#define QORIENT_DETAIL_JACOBI_HPP
+
+#include <qorient/detail/exact.hpp>
+#include <qorient/math.hpp>
+#include <qorient/scalar.hpp>
+
+namespace qorient {
+namespace detail {
+
+// The rotation (c, s) that zeroes a[p][q] of a symmetric 2x2 block: tan(2 z) = 2 a_pq / (a_qq - a_pp), |2 z| <= pi/2.
+template <typename T>
+constexpr sin_cos<T> jacobi_angle(T app, T aqq, T apq) noexcept {
+  const T half = scalar_traits<T>::from(0.5);
+  const T d = sp2(aqq, half, -app, half);
+  const angle_t<T> two_z = d < T(0) ? atan2(-apq, -d) : atan2(apq, d);
+  return half_sincos<T>(two_z);
+}
+
+// True when a[p][q] no longer matters: (fixed) within 1 LSB of zero, (float) below eps * sqrt(|a_pp a_qq|)
+// (relative accuracy of the small eigenvalues, Demmel & Veselic 1992).
+template <typename T>
+constexpr bool jacobi_negligible(T app, T aqq, T apq) noexcept {
+  if (apq == T(0)) return true;
+  if constexpr (fixed_v<T>) {
+    return abs(apq) <= scalar_traits<T>::epsilon();
+  } else {
+    const T e = scalar_traits<T>::epsilon();
+    return apq * apq <= e * e * abs(app * aqq) && abs(apq) <= e * (abs(app) + abs(aqq));
+  }
+}
+
+// Diagonalises the symmetric a in place (eigenvalues on the diagonal, unsorted) and writes the eigenvectors as the
+// columns of v (orthonormal to rounding). At most max_sweeps cyclic sweeps; returns the sweeps used.
+// Fixed: every update is an exact two-term sum rounded once; the caller keeps entries (and eigenvalues) in range.
+template <typename T, unsigned N>
+constexpr int jacobi_eigen(T (&a)[N][N], T (&v)[N][N], int max_sweeps = 16) noexcept {
+  for (unsigned i = 0; i < N; ++i)
+    for (unsigned j = 0; j < N; ++j) v[i][j] = i == j ? T(1) : T(0);
+  int sweep = 0;
+  for (; sweep < max_sweeps; ++sweep) {
+    bool rotated = false;
+    for (unsigned p = 0; p + 1 < N; ++p) {
+      for (unsigned q = p + 1; q < N; ++q) {
+        if (jacobi_negligible(a[p][p], a[q][q], a[p][q])) {
+          a[p][q] = a[q][p] = T(0);
+          continue;
+        }
+        const sin_cos<T> r = jacobi_angle(a[p][p], a[q][q], a[p][q]);
+        const T c = r.cos, s = r.sin;
+        const T app = a[p][p], aqq = a[q][q], apq = a[p][q];
+        if (s == T(0)) {
+          a[p][q] = a[q][p] = T(0);
+          continue;
+        }
+        rotated = true;
+        for (unsigned k = 0; k < N; ++k) {  // A J (columns p, q)
+          if (k == p || k == q) continue;
+          const T akp = a[k][p], akq = a[k][q];
+          a[k][p] = a[p][k] = sp2(c, akp, -s, akq);
+          a[k][q] = a[q][k] = sp2(s, akp, c, akq);
+        }
+        // The 2x2 block, each entry one exact sum (c^2 app - 2cs apq + s^2 aqq ...).
+        const T cc = c * c, ss = s * s, cs = c * s;
+        a[p][p] = sp3(cc, app, -cs, apq + apq, ss, aqq);
+        a[q][q] = sp3(ss, app, cs, apq + apq, cc, aqq);
+        a[p][q] = a[q][p] = T(0);
+        for (unsigned k = 0; k < N; ++k) {
+          const T vkp = v[k][p], vkq = v[k][q];
+          v[k][p] = sp2(c, vkp, -s, vkq);
+          v[k][q] = sp2(s, vkp, c, vkq);
+        }
+      }
+    }
+    if (!rotated) break;
+  }
+  return sweep;
+}
+
+}  // namespace detail
+}  // namespace qorient
+
+#endif

@@ -1,0 +1,450 @@
+// Quaternion interpolation: slerp (shortest and long arc), nlerp, weighted blend of N quaternions, Markley's
+// weighted average, and rigid motions (rotation + position) interpolated by slerp + lerp.
+//
+// Conventions (docs/conventions.md, "Interpolation"): slerp(a, b, t) takes the shortest arc (b is negated when
+// dot(a, b) < 0); slerp_long keeps the arc longer than pi. t = 0 gives a, t = 1 gives b (up to sign); any other t
+// extrapolates along the same great circle (fixed point: t must fit T, q2_30 holds [-2, 2)).
+// Inputs are normalised first, so slightly non-unit quaternions are accepted; a zero or non-finite input is replaced
+// by the identity (normalize()'s fallback). Results are unit to the type's rounding.
+//
+// Algorithm (all types, one implementation): with unit a, b, half-difference h = (a - b) / 2 and half-sum
+// g = (a + b) / 2 have |h| = sin(phi), |g| = cos(phi), phi half the 4D angle; phi = atan2(|h|, |g|) (accurate for
+// nearly equal and nearly opposite inputs, unlike acos(dot)); the unit tangent e = (|h|^2 g - |g|^2 h) / (|h||g|) is
+// b's direction orthogonal to a, computed without cancellation at either end; slerp = cos(2 t phi) a +
+// sin(2 t phi) e. Float evaluates in double and rounds once at the end; fixed uses the exact sums of products.
+// Exactly opposite inputs on the long arc (e undefined) turn towards e = (-x, w, -z, y), orthogonal to a.
+//
+// Measured worst error of slerp (qorient_accuracy_interp, tests/accuracy/interp_accuracy.cpp, 200k cases per class:
+// random, nearly equal, nearly antipodal, |dot| within 50 ULP of 1; t in {0, 1, 1/2, random in [0, 1]}):
+//   float   9.9e-8 rad, |norm - 1| 5.3e-8 (0.25 ULP per component: the rounding of the exact result);
+//   double  9.7e-16 rad (3 ULP per component);  q2_30 4.4 LSB;  q16_16 3.5 LSB per component of the exact result.
+//   Extrapolated t in [-1, 1.9]: float 9.6e-8 rad, double 2.0e-15 rad, q2_30 6.6 LSB, q16_16 6.3 LSB.
+// Speed (tests/bench/interp_bench.cpp, x86-64 Release, CPU time on a shared 2-core host): float slerp 0.73x-0.83x
+// Eigen's time in two runs (the 0.5x target is not reached: see the float kernel below), double ~85 ns,
+// q2_30 ~500 ns per call.
+#ifndef QORIENT_SLERP_HPP
+#define QORIENT_SLERP_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+
+#include <qorient/detail/exact.hpp>
+#include <qorient/detail/jacobi.hpp>
+#include <qorient/fixed.hpp>
+#include <qorient/math.hpp>
+#include <qorient/quat.hpp>
+#include <qorient/scalar.hpp>
+#include <qorient/status.hpp>
+#include <qorient/vec.hpp>
+
+namespace qorient {
+namespace detail {
+
+// The type interpolation kernels compute in: float in double (one rounding at the end), the others in themselves.
+template <typename T>
+struct interp_work {
+  using type = T;
+};
+template <>
+struct interp_work<float> {
+  using type = double;
+};
+template <typename T>
+using interp_work_t = typename interp_work<T>::type;
+
+template <typename W, typename T>
+constexpr quat<W> quat_cast(quat<T> q) noexcept {
+  return {static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
+}
+
+// sin and cos, in fixed T, of 2 t phi with phi = atan2(nh, ng) in [0, pi/2] (nh, ng >= 0): phi from the Q61 atan
+// core (error < 2^-32), 2 t phi as one 128-bit product rounded to Q40 and wrapped into (-pi, pi] (the rounded 2 pi
+// adds < 2^-41 per turn), then rounded once to Q30 (|angle| < 2) or Q29 for the Q31 sine/cosine core. The angle so
+// carries ~0.5 LSB of q2_30 instead of the 2-3 LSB of a q3_29 atan2 result doubled and scaled by t.
+template <typename T>
+constexpr sin_cos<T> arc_sincos_fixed(T nh, T ng, T t) noexcept {
+  const u64 y = static_cast<u64>(nh.raw() < 0 ? 0 : nh.raw()), x = static_cast<u64>(ng.raw() < 0 ? 0 : ng.raw());
+  if (y == 0 && x == 0) return {T(0), T(1)};
+  const i64 phi61 = atan2_core(y, x);
+  const u64 phi40 = static_cast<u64>((phi61 + (i64(1) << 20)) >> 21);
+  const u128 p = mul_wide(uabs(static_cast<i64>(t.raw())), phi40);  // t phi in units of 2^-(40 + F)
+  constexpr unsigned sh = T::frac_bits - 1;                           // 2 t phi in Q40: >> (F - 1)
+  static_assert(sh >= 1 && sh < 64 && T::int_bits <= 21, "arc_sincos_fixed: unsupported format");
+  const u64 lo = p.lo + (u64(1) << (sh - 1));
+  const u64 hi = p.hi + (lo < p.lo ? 1u : 0u);
+  const u64 a = (hi << (64 - sh)) | (lo >> sh);  // fits: |2 t phi| 2^40 <= pi 2^(int_bits + 40) < 2^63
+  constexpr u64 pi40 = 3454217652358ull, two_pi40 = 6908435304715ull;
+  i64 r = static_cast<i64>(a % two_pi40);
+  if (r > static_cast<i64>(pi40)) r -= static_cast<i64>(two_pi40);
+  if (t.raw() < 0) r = -r;
+  using A30 = fixed<std::int32_t, std::int64_t, 30>;
+  using A29 = fixed<std::int32_t, std::int64_t, 29>;
+  if (r < (i64(1) << 41) - (i64(1) << 10) && r > -(i64(1) << 41) + (i64(1) << 10))
+    return sincos_as<T>(A30::from_raw(static_cast<std::int32_t>(round_shift(r, 10))));
+  return sincos_as<T>(A29::from_raw(static_cast<std::int32_t>(round_shift(r, 11))));
+}
+
+// The arc from unit a towards unit b (not hemisphere-aligned here), at t.
+template <typename T>
+constexpr quat<T> slerp_arc(quat<T> a, quat<T> b, T t) noexcept {
+  const T half = scalar_traits<T>::from(0.5);
+  const quat<T> h{sp2(a.w, half, -b.w, half), sp2(a.x, half, -b.x, half), sp2(a.y, half, -b.y, half),
+                  sp2(a.z, half, -b.z, half)};
+  const quat<T> g{sp2(a.w, half, b.w, half), sp2(a.x, half, b.x, half), sp2(a.y, half, b.y, half),
+                  sp2(a.z, half, b.z, half)};
+  const T nh = norm(h), ng = norm(g);
+  sin_cos<T> sc{};
+  if constexpr (fixed_v<T>) {
+    sc = arc_sincos_fixed(nh, ng, t);
+  } else {
+    sc = sincos(T(2) * t * atan2(nh, ng));
+  }
+  const T hh = squared_norm(h), gg = squared_norm(g);
+  const quat<T> u{sp2(hh, g.w, -gg, h.w), sp2(hh, g.x, -gg, h.x), sp2(hh, g.y, -gg, h.y), sp2(hh, g.z, -gg, h.z)};
+  quat<T> e{T(0), T(0), T(0), T(0)};
+  if constexpr (fixed_v<T>) {
+    const result<quat<T>> n = normalize(u);  // exact scaling of the raw integers: accurate even for tiny u
+    if (n.ok()) e = n.value;
+  } else {
+    const T den = nh * ng;  // |u| for unit a, b
+    if (den > T(0)) e = u * (T(1) / den);
+  }
+  if (e == quat<T>{T(0), T(0), T(0), T(0)} && ng < nh) e = {-a.x, a.w, -a.z, a.y};  // exactly opposite: any tangent
+  return {sp2(sc.cos, a.w, sc.sin, e.w), sp2(sc.cos, a.x, sc.sin, e.x), sp2(sc.cos, a.y, sc.sin, e.y),
+          sp2(sc.cos, a.z, sc.sin, e.z)};
+}
+
+template <typename T>
+constexpr quat<T> unit_or_identity(quat<T> q) noexcept {
+  return normalize(q).value;  // fallback: identity
+}
+
+// The float evaluation of slerp_arc: the same half angle phi (|h| = sin(phi), |g| = cos(phi)), in double, where every
+// rounding is ~2^-53 and the float result is rounded once. Because the inputs are floats, the two-coefficient form
+// (cos(a) - k cos(theta)) a + k b, k = sin(a) / sin(theta), loses nothing measurable in double (its cancellation costs
+// ~1e-16 absolute). The float result carries <= 0.5 ULP per component, so the kernels need only ~1e-9 absolute:
+//   1 / |q|        1 - e/2 + 3e^2/8 for e = |q|^2 - 1 within 1e-4 (relative error < 4e-13), else 1 / sqrt;
+//   |h|^2          |a - b|^2 / 4, and |g|^2 = 1 - |h|^2 (a direct sum when |h|^2 > 1/2, long arc);
+//   phi            sqrt(m) G(m) with m = min(|h|^2, |g|^2) <= 1/2 and G(m) = asin(sqrt(m)) / sqrt(m) a degree-9
+//                  Chebyshev interpolant on [0, 1/2] (absolute error 3.1e-10); pi/2 minus that when |h| > |g|;
+//   sin, cos       of a = 2 t phi by Taylor polynomials to degree 13 / 14 on [-pi/2, pi/2] (< 7e-10), reduced by pi
+//                  outside (extrapolated t, long arc).
+// Cost: ~150 scalar double multiplies and adds per call (~220 SSE2 instructions): without FMA in the x86-64 baseline
+// the call is bound by the two FP ports, not by latency (Estrin instead of Horner changed nothing). Measured (one
+// run): the normalisation, dots and final combination alone take 0.57x Eigen's slerp time, the polynomials 0.3x more;
+// a two-lane SIMD variant was 17% faster and skipping the input scaling 0%. The 1.5e-7 rad bound needs the double
+// evaluation, so the 0.5x is not reached (0.73x-0.83x measured).
+namespace slerpf {
+// G(m) = sum g[i] m^i.
+inline constexpr double g[10] = {0x1.fffffffdf5887p-1, 0x1.5555620f681b8p-3,  0x1.332cb65a49834p-4,
+                                 0x1.6efbf0bc8bccdp-5, 0x1.d1dbfeee83332p-6,  0x1.289e146be0000p-5,
+                                 -0x1.506e20e466664p-5, 0x1.496239f1fffffp-3, -0x1.907a9f0666666p-3,
+                                 0x1.252c68ccccccdp-3};
+constexpr double pio2 = 0x1.921fb54442d18p+0;
+constexpr double pi_hi = 0x1.921fb54p+1;  // pi_hi + pi_lo = pi to ~2^-84
+constexpr double pi_lo = 0x1.10b4611a62633p-29;
+
+// asin(sqrt(m)) for m in [0, 1/2]: two Horner halves side by side.
+constexpr double asin_sqrt(double m) noexcept {
+  const double lo = g[0] + m * (g[1] + m * (g[2] + m * (g[3] + m * g[4])));
+  const double hi = g[5] + m * (g[6] + m * (g[7] + m * (g[8] + m * g[9])));
+  const double m2 = m * m;
+  return sqrt(m) * (lo + m2 * m2 * m * hi);
+}
+
+// sin and cos of |x| >= 2^40 (t beyond ~1e12) by the library's full-range reduction, kept out of line so that the
+// common path stays short.
+[[gnu::noinline]] constexpr sin_cos<double> sincos_far(double x) noexcept { return sincos(x); }
+
+// Scale of a float quaternion's |q|^2 = n2 to unit length; false (identity substituted) for zero, inf or NaN.
+constexpr bool unit_scale(double n2, double* r) noexcept {
+  if (!(n2 > 0.0 && n2 < 1e300)) return false;
+  *r = 1.0 / sqrt(n2);
+  return true;
+}
+}  // namespace slerpf
+
+constexpr quat<float> slerp_float(quat<float> qa, quat<float> qb, float t, bool shortest) noexcept {
+  using namespace slerpf;
+  double a[4] = {qa.w, qa.x, qa.y, qa.z}, b[4] = {qb.w, qb.x, qb.y, qb.z};
+  const double na = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3];
+  const double nb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2] + b[3] * b[3];
+  const double d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+  const double ea = na - 1.0, eb = nb - 1.0;
+  double ra = 1.0 + ea * (-0.5 + 0.375 * ea), rb = 1.0 + eb * (-0.5 + 0.375 * eb);
+  if (!(ea > -1e-4 && ea < 1e-4 && eb > -1e-4 && eb < 1e-4)) {
+    // Far from unit, zero or not finite: exact scaling, the identity in place of an unusable input.
+    if (!unit_scale(na, &ra)) a[0] = 1.0, a[1] = a[2] = a[3] = 0.0, ra = 1.0;
+    if (!unit_scale(nb, &rb)) b[0] = 1.0, b[1] = b[2] = b[3] = 0.0, rb = 1.0;
+  }
+  rb = copysign(rb, shortest ? d : -d);  // b on a's hemisphere (short arc) or the opposite one (long arc)
+  double dd = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    a[i] *= ra;
+    b[i] *= rb;
+    const double di = a[i] - b[i];
+    dd += di * di;
+  }
+  const double hh = 0.25 * dd;  // |h|^2 = sin^2(phi)
+  double gg = 1.0 - hh;         // |g|^2 = cos^2(phi), exact enough while >= 1/2
+  if (hh > 0.5) {
+    double ss = 0.0;
+    for (int i = 0; i < 4; ++i) ss += (a[i] + b[i]) * (a[i] + b[i]);
+    gg = 0.25 * ss;
+  }
+  const bool swap = hh > gg;
+  const double as = asin_sqrt(swap ? gg : hh);
+  const double phi = swap ? pio2 - as : as;
+  const double sin_th = 2.0 * sqrt(hh * gg);  // sin(theta) = 2 |h| |g|, off the critical path
+  const double inv_sin_th = sin_th > 0.0 ? 1.0 / sin_th : 0.0;
+  const double td = static_cast<double>(t) > -1e300 && static_cast<double>(t) < 1e300 ? t : 0.0;  // NaN, inf: 0
+  double al = 2.0 * td * phi;  // the angle travelled along the 4D arc
+  bool flip = false;
+  bool huge = false;
+  if (!(al >= -pio2 && al <= pio2)) {
+    if (al > -0x1p40 && al < 0x1p40) {
+      const double k = static_cast<double>(static_cast<long long>(al * (1.0 / 3.141592653589793) +
+                                                                  (al < 0 ? -0.5 : 0.5)));
+      al = (al - k * pi_hi) - k * pi_lo;
+      flip = (static_cast<long long>(k) & 1) != 0;
+    } else {
+      huge = true;  // |t| beyond ~1e12: the library's full-range reduction
+    }
+  }
+  const double z = al * al;
+  double sin_a = al + al * z * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 + z * (
+                                    -1.0 / 39916800 + z * (1.0 / 6227020800.0))))));
+  double cos_a = 1.0 + z * (-0.5 + z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 + z * (-1.0 / 3628800 + z * (
+                                    1.0 / 479001600 + z * (-1.0 / 87178291200.0)))))));
+  if (flip) sin_a = -sin_a, cos_a = -cos_a;
+  if (huge) {
+    const sin_cos<double> sc = sincos_far(al);
+    sin_a = sc.sin, cos_a = sc.cos;
+  }
+  double ka = cos_a, kb = sin_a * inv_sin_th;
+  if (sin_th > 0.0) {
+    ka = cos_a - kb * (gg - hh);  // cos(theta) = |g|^2 - |h|^2
+  } else if (swap) {              // exactly opposite on the long arc: turn towards the tangent (-x, w, -z, y)
+    const double e[4] = {-a[1], a[0], -a[3], a[2]};
+    for (int i = 0; i < 4; ++i) b[i] = e[i];
+    kb = sin_a;
+  }
+  return {static_cast<float>(ka * a[0] + kb * b[0]), static_cast<float>(ka * a[1] + kb * b[1]),
+          static_cast<float>(ka * a[2] + kb * b[2]), static_cast<float>(ka * a[3] + kb * b[3])};
+}
+
+template <typename T>
+constexpr quat<T> slerp_impl(quat<T> a, quat<T> b, T t, bool shortest) noexcept {
+  if constexpr (std::is_same<T, float>::value) {
+    return slerp_float(a, b, t, shortest);
+  } else {
+    if (!isfinite(t)) t = T(0);  // defined result for NaN / inf: a
+    const quat<T> ua = unit_or_identity(a);
+    quat<T> ub = unit_or_identity(b);
+    if ((dot(ua, ub) < T(0)) == shortest) ub = -ub;
+    return slerp_arc<T>(ua, ub, t);
+  }
+}
+
+}  // namespace detail
+
+// Spherical linear interpolation along the shortest arc: (sin((1-t) a) q1 + sin(t a) q2) / sin(a) in the
+// cancellation-free form described above. Domain: any finite quaternions (normalised here; zero -> identity), any
+// finite t (NaN or infinite t counts as 0; fixed: t in T's range, the angle 2 t phi wrapped in 64 bits, never
+// saturating). Result: unit.
+// Error: see the header comment (float 9.9e-8 rad, double 9.7e-16 rad, q2_30 4.4 LSB, q16_16 3.5 LSB measured;
+// asserted in tests/lib/slerp_test.cpp: 1.5e-7 rad, 16 ULP, 8 LSB, 5 LSB).
+template <typename T>
+constexpr quat<T> slerp(quat<T> a, quat<T> b, typename scalar_traits<T>::type t) noexcept {
+  return detail::slerp_impl(a, b, t, true);
+}
+
+// Slerp along the long arc (the rotation that goes the other way round, by 2 pi minus the short angle).
+// Same domain and error as slerp. Exactly equal inputs (long arc: a full turn) pass through a quaternion orthogonal
+// to a (defined, arbitrary: (-x, w, -z, y)).
+template <typename T>
+constexpr quat<T> slerp_long(quat<T> a, quat<T> b, typename scalar_traits<T>::type t) noexcept {
+  return detail::slerp_impl(a, b, t, false);
+}
+
+// Normalised linear interpolation on the shortest arc: normalize(a + t (b' - a)), b' = +-b with dot(a, b') >= 0.
+// Cheaper than slerp, same end points, not constant speed (exact at t = 0, 1/2, 1). Zero or non-finite input ->
+// identity in its place; never zero for unit inputs. Fixed: a + t (b' - a) is one exact sum rounded once.
+template <typename T>
+constexpr quat<T> nlerp(quat<T> a, quat<T> b, typename scalar_traits<T>::type t) noexcept {
+  using W = detail::interp_work_t<T>;
+  const quat<W> ua = detail::unit_or_identity(detail::quat_cast<W>(a));
+  quat<W> ub = detail::unit_or_identity(detail::quat_cast<W>(b));
+  if (dot(ua, ub) < W(0)) ub = -ub;
+  const W one = W(1), tw = static_cast<W>(t);
+  const quat<W> d = ub - ua;
+  const quat<W> r{detail::sp2(ua.w, one, tw, d.w), detail::sp2(ua.x, one, tw, d.x), detail::sp2(ua.y, one, tw, d.y),
+                  detail::sp2(ua.z, one, tw, d.z)};
+  return detail::quat_cast<T>(detail::unit_or_identity(r));
+}
+
+namespace detail {
+
+// Sum of w_i q_i without overflow: float in double, fixed in 64-bit integers (one rounding per product).
+template <typename T>
+struct quat_sum {
+  using W = interp_work_t<T>;
+  std::conditional_t<fixed_v<T>, std::int64_t, W> acc[4] = {};
+  constexpr void add(T w, quat<T> q) noexcept {
+    const T c[4] = {q.w, q.x, q.y, q.z};
+    for (unsigned i = 0; i < 4; ++i) {
+      if constexpr (fixed_v<T>) {
+        acc[i] += round_shift(static_cast<std::int64_t>(w.raw()) * c[i].raw(), T::frac_bits);
+      } else {
+        acc[i] += static_cast<W>(w) * static_cast<W>(c[i]);
+      }
+    }
+  }
+  constexpr result<quat<T>> unit() const noexcept {
+    if constexpr (fixed_v<T>) {
+      // Shift the 64-bit sums into half of T's raw range (keeping >= 14 significant bits for 16-bit formats, 30
+      // for 32-bit ones), then normalise exactly.
+      using S = typename fixed_info<T>::storage;
+      constexpr std::int64_t lim = static_cast<std::int64_t>(std::numeric_limits<S>::max() / 2);
+      std::int64_t m = 0;
+      for (unsigned i = 0; i < 4; ++i) m = max_abs(m, acc[i]);
+      if (m == 0) return {quat<T>::identity(), status::zero_length};
+      unsigned sh = 0;
+      while ((m >> sh) > lim) ++sh;
+      auto raw = [sh](std::int64_t v) { return T::from_raw(static_cast<S>(round_shift(v, sh))); };
+      return normalize(quat<T>{raw(acc[0]), raw(acc[1]), raw(acc[2]), raw(acc[3])});
+    } else {
+      const result<quat<W>> n = normalize(quat<W>{acc[0], acc[1], acc[2], acc[3]});
+      return {quat_cast<T>(n.value), n.code};
+    }
+  }
+  static constexpr std::int64_t max_abs(std::int64_t m, std::int64_t v) noexcept {
+    const std::int64_t a = v < 0 ? -v : v;
+    return a > m ? a : m;
+  }
+};
+
+template <typename T>
+constexpr bool finite_quat(quat<T> q) noexcept {
+  return isfinite(q.w) && isfinite(q.x) && isfinite(q.y) && isfinite(q.z);
+}
+
+}  // namespace detail
+
+// Weighted normalised blend of n quaternions: normalize(sum w_i q_i'), each q_i' = +-q_i on q[0]'s hemisphere
+// (SEED-NOTES "LERP/NLERP ... for blending many quaternions"). Inputs need not be unit (each counts with its
+// length times its weight; normalise them for a pure weighted blend). Biased for spread-out inputs: see average().
+// Status zero_length (value: identity) when n == 0 or the weighted sum is zero; not_finite for NaN/inf input.
+// Fixed: products rounded once, summed exactly in 64 bits (any n), normalised on the integers.
+template <typename T>
+constexpr result<quat<T>> blend(const quat<T>* q, const T* w, std::size_t n) noexcept {
+  if (n == 0 || q == nullptr || w == nullptr) return {quat<T>::identity(), status::zero_length};
+  detail::quat_sum<T> s;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!detail::finite_quat(q[i]) || !isfinite(w[i])) return {quat<T>::identity(), status::not_finite};
+    s.add(w[i], dot(q[i], q[0]) < T(0) ? -q[i] : q[i]);
+  }
+  return s.unit();
+}
+template <typename T, std::size_t N>
+constexpr result<quat<T>> blend(const quat<T> (&q)[N], const T (&w)[N]) noexcept {
+  return blend(&q[0], &w[0], N);
+}
+
+// Weighted average rotation by Markley's method (Markley, Cheng, Crassidis, Oshman, "Averaging Quaternions",
+// J. Guidance, Control, and Dynamics 30(4), 2007): the unit eigenvector of the largest eigenvalue of
+// M = sum w_i q_i q_i^T (4x4, cyclic Jacobi sweeps, no heap). Sign-invariant (q_i and -q_i count the same); the
+// result is put on q[0]'s hemisphere. Unlike blend it minimises the weighted sum of squared chordal distances of
+// the rotation matrices, so it is not pulled by the spread of the inputs. Weights >= 0.
+// Status zero_length (identity) when n == 0 or M == 0, not_finite for NaN/inf input. Fixed: M is summed exactly in
+// 64 bits and scaled by a power of two into T's range before the sweeps (any n).
+template <typename T>
+constexpr result<quat<T>> average(const quat<T>* q, const T* w, std::size_t n) noexcept {
+  using W = detail::interp_work_t<T>;
+  if (n == 0 || q == nullptr || w == nullptr) return {quat<T>::identity(), status::zero_length};
+  W m[4][4] = {};
+  if constexpr (detail::fixed_v<T>) {
+    std::int64_t acc[4][4] = {};
+    for (std::size_t k = 0; k < n; ++k) {
+      const T c[4] = {q[k].w, q[k].x, q[k].y, q[k].z};
+      for (unsigned i = 0; i < 4; ++i)
+        for (unsigned j = i; j < 4; ++j)
+          acc[i][j] += detail::round_shift(static_cast<std::int64_t>(w[k].raw()) * (c[i] * c[j]).raw(),
+                                           T::frac_bits);
+    }
+    std::int64_t big = 0;
+    for (unsigned i = 0; i < 4; ++i)
+      for (unsigned j = i; j < 4; ++j) {
+          const std::int64_t a = acc[i][j] < 0 ? -acc[i][j] : acc[i][j];
+          if (a > big) big = a;
+        }
+    if (big == 0) return {quat<T>::identity(), status::zero_length};
+    // Largest entry to [2^(int_bits-4), 2^(int_bits-3)): eigenvalues (<= trace) then stay inside T.
+    const std::int64_t lim = std::int64_t(1) << (T::frac_bits + T::int_bits - 3);
+    unsigned down = 0;
+    unsigned up = 0;
+    while ((big >> down) >= lim) ++down;
+    while (down == 0 && (big << (up + 1)) < lim) ++up;
+    using S = typename detail::fixed_info<T>::storage;
+    for (unsigned i = 0; i < 4; ++i)
+      for (unsigned j = i; j < 4; ++j) {
+        const std::int64_t v = down ? detail::round_shift(acc[i][j], down) : acc[i][j] * (std::int64_t(1) << up);
+        m[i][j] = m[j][i] = T::from_raw(detail::saturate<S>(v));
+      }
+  } else {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!detail::finite_quat(q[k]) || !isfinite(w[k])) return {quat<T>::identity(), status::not_finite};
+      const W c[4] = {static_cast<W>(q[k].w), static_cast<W>(q[k].x), static_cast<W>(q[k].y), static_cast<W>(q[k].z)};
+      for (unsigned i = 0; i < 4; ++i)
+        for (unsigned j = i; j < 4; ++j) m[i][j] += static_cast<W>(w[k]) * c[i] * c[j];
+    }
+    for (unsigned i = 0; i < 4; ++i)
+      for (unsigned j = 0; j < i; ++j) m[i][j] = m[j][i];
+  }
+  W v[4][4] = {};
+  detail::jacobi_eigen<W, 4>(m, v);
+  unsigned best = 0;
+  for (unsigned i = 1; i < 4; ++i)
+    if (m[i][i] > m[best][best]) best = i;
+  const quat<W> e{v[0][best], v[1][best], v[2][best], v[3][best]};
+  const result<quat<W>> u = normalize(e);
+  if (!u.ok() || !(m[best][best] > W(0))) return {quat<T>::identity(), status::zero_length};
+  quat<T> r = detail::quat_cast<T>(u.value);
+  if (dot(r, q[0]) < T(0)) r = -r;
+  return {r, status::ok};
+}
+template <typename T, std::size_t N>
+constexpr result<quat<T>> average(const quat<T> (&q)[N], const T (&w)[N]) noexcept {
+  return average(&q[0], &w[0], N);
+}
+
+// A rigid motion: p -> rotate(rotation, p) + position (rotation first, then translation; SEED-NOTES "Rigid motion").
+template <typename T>
+struct rigid {
+  quat<T> rotation;
+  vec3<T> position;
+
+  static constexpr rigid identity() noexcept { return {quat<T>::identity(), vec3<T>::zero()}; }
+};
+
+// The image of point p under m.
+template <typename T>
+constexpr vec3<T> apply(const rigid<T>& m, vec3<T> p) noexcept {
+  return rotate(m.rotation, p) + m.position;
+}
+
+// Positions lerped (a + t (b - a), fixed: one rounding per component, saturating), rotations slerped (shortest arc).
+template <typename T>
+constexpr rigid<T> interpolate(const rigid<T>& a, const rigid<T>& b, typename scalar_traits<T>::type t) noexcept {
+  const T one = T(1);
+  const vec3<T> d = b.position - a.position;
+  return {slerp(a.rotation, b.rotation, t),
+          {detail::sp2(a.position.x, one, t, d.x), detail::sp2(a.position.y, one, t, d.y),
+           detail::sp2(a.position.z, one, t, d.z)}};
+}
+
+}  // namespace qorient
+
+#endif

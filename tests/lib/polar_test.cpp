@@ -1,0 +1,286 @@
+// polar.hpp: Newton and SVD polar decompositions compared with each other and with A = R S, the defined results
+// for reflections and singular input, and interpolate_affine (Shoemake & Duff), on float, double, q16_16.
+#include <qorient/polar.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <initializer_list>
+
+#include "rotation_support.hpp"
+
+namespace {
+
+using namespace qtest;
+using qorient::mat3;
+using qorient::mat4;
+using qorient::quat;
+using qorient::vec3;
+
+using PolarScalars = ::testing::Types<float, double, qorient::q16_16>;
+
+template <typename T>
+class Polar : public ::testing::Test {};
+TYPED_TEST_SUITE(Polar, PolarScalars, ScalarNames);
+
+template <typename T>
+constexpr bool fx() {
+  return qorient::scalar_traits<T>::is_fixed;
+}
+template <typename T>
+ld m4diff(const mat4<T>& a, const mat4<T>& b) {
+  ld e = 0;
+  for (int i = 0; i < 16; ++i) e = std::fmax(e, std::fabs(to_ld(a.m[i]) - to_ld(b.m[i])));
+  return e;
+}
+template <typename T>
+ld asym(const mat3<T>& s) {
+  return std::fmax(std::fabs(to_ld(s(0, 1)) - to_ld(s(1, 0))),
+                   std::fmax(std::fabs(to_ld(s(0, 2)) - to_ld(s(2, 0))), std::fabs(to_ld(s(1, 2)) - to_ld(s(2, 1)))));
+}
+// A random well-conditioned A = R K, K symmetric positive definite with eigenvalues in [0.5, 2], det(A) > 0.
+template <typename T>
+mat3<T> random_affine_linear(rng& r, qld* rot = nullptr, bool separated = false) {
+  const qld q = r.unit_quat(), qk = r.unit_quat();
+  if (rot) *rot = q;
+  const mat3<long double> rq = qorient::to_mat3(quat<long double>{q.w, q.x, q.y, q.z});
+  const mat3<long double> v = qorient::to_mat3(quat<long double>{qk.w, qk.x, qk.y, qk.z});
+  const long double d[3] = {separated ? r.uniform(0.5L, 0.7L) : r.uniform(0.5L, 2),
+                            separated ? r.uniform(1.0L, 1.2L) : r.uniform(0.5L, 2),
+                            separated ? r.uniform(1.6L, 2) : r.uniform(0.5L, 2)};
+  mat3<T> a{};
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      long double s = 0;
+      for (std::size_t m = 0; m < 3; ++m) {
+        long double kmj = 0;
+        for (std::size_t k = 0; k < 3; ++k) kmj += v(m, k) * d[k] * v(j, k);
+        s += rq(i, m) * kmj;
+      }
+      a(i, j) = from_ld<T>(s);
+    }
+  return a;
+}
+
+// Checks R proper rotation, S symmetric, R S == A; returns max |R S - A|.
+template <typename T>
+ld check_factors(const mat3<T>& a, const qorient::polar_decomposition<T>& p, ld tol_r, ld tol_rs) {
+  EXPECT_TRUE(qorient::is_rotation(p.rotation, from_ld<T>(tol_r)));
+  EXPECT_LE(asym(p.stretch), tol_rs);
+  const ld e = mdiff(p.rotation * p.stretch, a);
+  EXPECT_LE(e, tol_rs);
+  return e;
+}
+
+template <typename T>
+ld rot_tol() {
+  return fx<T>() ? 12 * unit<T>() : 8 * unit<T>();
+}
+template <typename T>
+ld rs_tol() {
+  return fx<T>() ? 24 * unit<T>() : 16 * unit<T>();
+}
+
+TYPED_TEST(Polar, NewtonAndSvdAgreeAndReconstructA) {
+  using T = TypeParam;
+  rng r(41);
+  ld worst_rs = 0, worst_pair = 0, worst_true = 0;
+  int max_it = 0;
+  for (int i = 0; i < 2000; ++i) {
+    qld rot;
+    const mat3<T> a = random_affine_linear<T>(r, &rot);
+    const auto pn = qorient::polar(a);
+    const auto ps = qorient::polar_svd(a);
+    ASSERT_EQ(pn.code, qorient::status::ok);
+    ASSERT_EQ(ps.code, qorient::status::ok);
+    worst_rs = std::fmax(worst_rs, check_factors(a, pn, rot_tol<T>(), rs_tol<T>()));
+    worst_rs = std::fmax(worst_rs, check_factors(a, ps, rot_tol<T>(), rs_tol<T>()));
+    worst_pair = std::fmax(worst_pair, mdiff(pn.rotation, ps.rotation));
+    const mat3<long double> rq = qorient::to_mat3(quat<long double>{rot.w, rot.x, rot.y, rot.z});
+    for (int k = 0; k < 9; ++k) worst_true = std::fmax(worst_true, std::fabs(to_ld(pn.rotation.m[k]) - rq.m[k]));
+    max_it = std::max(max_it, pn.iterations);
+  }
+  std::printf("[ worst ] %s polar: |RS - A| %.3Lg, |R_newton - R_svd| %.3Lg, |R - R_exact| %.3Lg, Newton steps <= %d\n",
+              ScalarNames::GetName<T>(0).c_str(), worst_rs, worst_pair, worst_true, max_it);
+  EXPECT_LE(worst_pair, fx<T>() ? 16 * unit<T>() : 8 * unit<T>());
+  EXPECT_LE(worst_true, fx<T>() ? 16 * unit<T>() : 8 * unit<T>());
+  EXPECT_LE(max_it, 12);
+}
+
+TYPED_TEST(Polar, RotationIsItsOwnPolarFactor) {
+  using T = TypeParam;
+  rng r(42);
+  for (int i = 0; i < 300; ++i) {
+    const mat3<T> rm = qorient::to_mat3(random_quat<T>(r));
+    const auto p = qorient::polar(rm);
+    ASSERT_TRUE(p.ok());
+    EXPECT_LE(mdiff(p.rotation, rm), 4 * unit<T>() + (fx<T>() ? 4 * unit<T>() : 0));
+    EXPECT_LE(mdiff(p.stretch, mat3<T>::identity()), 8 * unit<T>());
+  }
+  const auto id = qorient::polar(mat3<T>::identity());
+  EXPECT_EQ(id.rotation, mat3<T>::identity());
+  EXPECT_EQ(id.stretch, mat3<T>::identity());
+}
+
+TYPED_TEST(Polar, NearPiRotationsAreTheirOwnPolarFactor) {
+  using T = TypeParam;
+  rng r(46);
+  for (int i = 0; i < 100; ++i) {
+    const vld ax = r.unit_vec();
+    const ld ang = 3.14159265358979L - r.uniform(0, 1e-4L);
+    const mat3<T> rm = qorient::to_mat3(from_ld<T>(axis_angle_ld(ax, ang)));
+    const mat3<T> a = rm * mat3<T>::from_rows(from_ld<T>(1.5L), T(0), T(0), T(0), T(1), T(0), T(0), T(0),
+                                              from_ld<T>(0.75L));
+    for (const auto& p : {qorient::polar(a), qorient::polar_svd(a)}) {
+      ASSERT_TRUE(p.ok());
+      EXPECT_LE(mdiff(p.rotation, rm), 16 * unit<T>());
+    }
+  }
+}
+
+// SEED-NOTES: t R1 + (1 - t) R2 is no rotation (it scales and shears); interpolate_affine stays a rotation.
+TYPED_TEST(Polar, ComponentwiseLerpOfRotationsIsNoRotationButInterpolateAffineIs) {
+  using T = TypeParam;
+  const quat<T> q1 = quat<T>::identity();
+  const quat<T> q2 = qorient::from_axis_angle(vec3<T>::unit_z(), qorient::angle_t<T>(2.0)).value;
+  const mat3<T> r1 = qorient::to_mat3(q1), r2 = qorient::to_mat3(q2);
+  const T h = from_ld<T>(0.5L);
+  const mat3<T> lerp = r1 * h + r2 * h;
+  EXPECT_FALSE(qorient::is_rotation(lerp, from_ld<T>(1e-3L)));
+  EXPECT_LT(to_ld(qorient::determinant(lerp)), 0.5L);  // shrinks: det = cos^2(1) ~ 0.29
+  const auto m = qorient::interpolate_affine(qorient::rotation(q1), qorient::rotation(q2), h);
+  EXPECT_TRUE(qorient::is_rotation(qorient::linear(m.value), from_ld<T>(16 * unit<T>())));
+  EXPECT_LE(std::fabs(rot_angle(qld{1, 0, 0, 0}, to_ld(qorient::from_mat3(qorient::linear(m.value)))) - 1.0L),
+            1e-6L + 64 * unit<T>());
+}
+
+TYPED_TEST(Polar, ScaleAndShearStayInTheStretch) {
+  using T = TypeParam;
+  const mat3<T> s = mat3<T>::from_rows(T(2), T(0), T(0), T(0), T(3), T(0), T(0), T(0), from_ld<T>(0.5L));
+  for (const auto& p : {qorient::polar(s), qorient::polar_svd(s)}) {
+    ASSERT_TRUE(p.ok());
+    EXPECT_LE(mdiff(p.rotation, mat3<T>::identity()), 4 * unit<T>());
+    EXPECT_LE(mdiff(p.stretch, s), 8 * unit<T>());
+  }
+}
+
+TYPED_TEST(Polar, ReflectionGivesNearestProperRotationAndStatus) {
+  using T = TypeParam;
+  rng r(43);
+  for (int i = 0; i < 300; ++i) {
+    // Singular values well apart (else the flipped direction, hence the nearest rotation, is ill-conditioned).
+    mat3<T> a = random_affine_linear<T>(r, nullptr, true);
+    for (std::size_t k = 0; k < 3; ++k) a(k, 1) = -a(k, 1);  // mirror: det < 0
+    const auto pn = qorient::polar(a), ps = qorient::polar_svd(a);
+    EXPECT_EQ(pn.code, qorient::status::not_rotation);
+    EXPECT_EQ(ps.code, qorient::status::not_rotation);
+    // The Newton path's reflection fix-up (R = Q (I - 2 v v^T)) adds roundings: 16 ULP / LSB (measured 9 ULP).
+    check_factors(a, pn, 16 * unit<T>(), rs_tol<T>());
+    check_factors(a, ps, rot_tol<T>(), rs_tol<T>());
+    EXPECT_LE(mdiff(pn.rotation, ps.rotation), fx<T>() ? 64 * unit<T>() : 16 * unit<T>());
+    // S has exactly one negative eigenvalue: det(S) < 0.
+    EXPECT_LT(to_ld(qorient::determinant(pn.stretch)), 0.0L);
+  }
+  const mat3<T> m = mat3<T>::from_rows(T(-1), T(0), T(0), T(0), T(2), T(0), T(0), T(0), T(3));
+  const auto p = qorient::polar(m);
+  EXPECT_LE(mdiff(p.rotation, mat3<T>::identity()), 4 * unit<T>());  // flips the smallest stretch (x, 1)
+  EXPECT_LE(mdiff(p.stretch, m), 8 * unit<T>());
+}
+
+TYPED_TEST(Polar, SingularAndRankDeficientInputHaveDefinedResults) {
+  using T = TypeParam;
+  const mat3<T> rank2 = mat3<T>::from_rows(T(1), T(2), T(0), T(2), T(4), T(0), T(0), T(0), T(1));
+  const mat3<T> rank1 = mat3<T>::from_rows(T(1), T(2), T(3), T(2), T(4), T(6), T(1), T(2), T(3));
+  const mat3<T> zero{};
+  for (const mat3<T>& a : {rank2, rank1, zero}) {
+    for (const auto& p : {qorient::polar(a), qorient::polar_svd(a)}) {
+      EXPECT_EQ(p.code, qorient::status::zero_length);
+      EXPECT_TRUE(qorient::is_rotation(p.rotation, from_ld<T>(rot_tol<T>())));
+      EXPECT_LE(asym(p.stretch), rs_tol<T>());
+      EXPECT_LE(mdiff(p.rotation * p.stretch, a), fx<T>() ? 64 * unit<T>() : 64 * unit<T>());
+      for (int k = 0; k < 9; ++k) EXPECT_TRUE(std::isfinite(to_ld(p.rotation.m[k])));
+    }
+  }
+}
+
+TEST(PolarFloat, NonFiniteInputIsReported) {
+  qorient::mat3f a = qorient::mat3f::identity();
+  a(1, 2) = NAN;
+  EXPECT_EQ(qorient::polar(a).code, qorient::status::not_finite);
+  EXPECT_EQ(qorient::polar_svd(a).code, qorient::status::not_finite);
+  EXPECT_EQ(qorient::polar(a).rotation, qorient::mat3f::identity());
+}
+
+TYPED_TEST(Polar, InterpolateAffineReproducesEndpoints) {
+  using T = TypeParam;
+  rng r(44);
+  for (int i = 0; i < 200; ++i) {
+    const mat4<T> m1 = mat4<T>::affine(random_affine_linear<T>(r), from_ld<T>(vld{1, -2, 3}));
+    const mat4<T> m2 = mat4<T>::affine(random_affine_linear<T>(r), from_ld<T>(vld{-4, 0.5L, 2}));
+    const auto a = qorient::interpolate_affine(m1, m2, T(0));
+    const auto b = qorient::interpolate_affine(m1, m2, T(1));
+    ASSERT_TRUE(a.ok() && b.ok());
+    EXPECT_LE(m4diff(a.value, m1), fx<T>() ? 32 * unit<T>() : 32 * unit<T>());
+    EXPECT_LE(m4diff(b.value, m2), fx<T>() ? 32 * unit<T>() : 32 * unit<T>());
+  }
+}
+
+TYPED_TEST(Polar, InterpolateAffineOfPureRotationsIsSlerp) {
+  using T = TypeParam;
+  rng r(45);
+  for (int i = 0; i < 200; ++i) {
+    const quat<T> q1 = random_quat<T>(r), q2 = random_quat<T>(r);
+    const T t = from_ld<T>(r.uniform(0, 1));
+    const auto m = qorient::interpolate_affine(qorient::rotation(q1), qorient::rotation(q2), t);
+    ASSERT_TRUE(m.ok());
+    const mat4<T> e = qorient::rotation(qorient::slerp(q1, q2, t));
+    EXPECT_LE(m4diff(m.value, e), 16 * unit<T>());
+  }
+}
+
+TYPED_TEST(Polar, InterpolateAffineScalesLinearly) {
+  using T = TypeParam;
+  const mat4<T> m1 = qorient::scaling(from_ld<T>(vld{1, 2, 0.5L}));
+  const mat4<T> m2 = qorient::scaling(from_ld<T>(vld{3, 1, 4}));
+  for (ld t : {0.0L, 0.25L, 0.5L, 0.75L, 1.0L}) {
+    const auto m = qorient::interpolate_affine(m1, m2, from_ld<T>(t));
+    ASSERT_TRUE(m.ok());
+    const mat4<T> e = qorient::scaling(from_ld<T>(vld{1 + 2 * t, 2 - t, 0.5L + 3.5L * t}));
+    EXPECT_LE(m4diff(m.value, e), 8 * unit<T>());
+  }
+}
+
+TYPED_TEST(Polar, InterpolatedShearsHaveNoSpuriousRotation) {
+  using T = TypeParam;
+  // Two symmetric shears (stretches): their polar rotation is the identity, so the midpoint is the mean stretch,
+  // itself symmetric: no rotation creeps in (component-wise interpolation of a rotated pair would shear).
+  const mat3<T> s1 = mat3<T>::from_rows(T(1), from_ld<T>(0.5L), T(0), from_ld<T>(0.5L), T(1), T(0), T(0), T(0), T(1));
+  const mat3<T> s2 = mat3<T>::from_rows(T(1), T(0), from_ld<T>(-0.4L), T(0), T(1), T(0), from_ld<T>(-0.4L), T(0),
+                                        T(1));
+  const auto m = qorient::interpolate_affine(mat4<T>::affine(s1, vec3<T>::zero()), mat4<T>::affine(s2, vec3<T>::zero()),
+                                             from_ld<T>(0.5L));
+  ASSERT_TRUE(m.ok());
+  const auto p = qorient::polar(qorient::linear(m.value));
+  EXPECT_LE(mdiff(p.rotation, mat3<T>::identity()), 8 * unit<T>());
+  EXPECT_LE(asym(qorient::linear(m.value)), 8 * unit<T>());
+  // A general shear (not symmetric) = R S: the midpoint of the shear and the identity keeps R's half angle only.
+  const mat3<T> g = mat3<T>::from_rows(T(1), T(1), T(0), T(0), T(1), T(0), T(0), T(0), T(1));
+  const auto pg = qorient::polar(g);
+  const auto mg = qorient::interpolate_affine(mat4<T>::identity(), mat4<T>::affine(g, vec3<T>::zero()),
+                                              from_ld<T>(0.5L));
+  const auto pm = qorient::polar(qorient::linear(mg.value));
+  const ld full = rot_angle(qld{1, 0, 0, 0}, to_ld(qorient::from_mat3(pg.rotation)));
+  const ld half = rot_angle(qld{1, 0, 0, 0}, to_ld(qorient::from_mat3(pm.rotation)));
+  EXPECT_LE(std::fabs(half - full / 2), 1e-6L + 64 * unit<T>());
+}
+
+TYPED_TEST(Polar, InterpolateAffinePassesOnTheReflectionStatus) {
+  using T = TypeParam;
+  const auto m = qorient::interpolate_affine(mat4<T>::identity(), qorient::scaling(from_ld<T>(vld{-1, 1, 1})),
+                                             from_ld<T>(0.5L));
+  EXPECT_EQ(m.code, qorient::status::not_rotation);
+  for (int k = 0; k < 16; ++k) EXPECT_TRUE(std::isfinite(to_ld(m.value.m[k])));
+}
+
+}  // namespace
