@@ -7,3 +7,10 @@ target_link_libraries(qorient_accuracy_arcball PRIVATE qorient::qorient)
 add_executable(qorient_accuracy_interp interp_accuracy.cpp)
 target_link_libraries(qorient_accuracy_interp PRIVATE qorient::qorient)
 target_compile_options(qorient_accuracy_interp PRIVATE ${QORIENT_WARNINGS})
+add_executable(qorient_accuracy_math math_accuracy.cpp)
+target_link_libraries(qorient_accuracy_math PRIVATE qorient::qorient)
+target_compile_options(qorient_accuracy_math PRIVATE ${QORIENT_WARNINGS})
+# Regenerate docs/accuracy.md: cmake --build build/release --target qorient_accuracy_all, then
+# tests/accuracy/make-accuracy-md build/release > docs/accuracy.md
+add_custom_target(qorient_accuracy_all DEPENDS qorient_accuracy_math qorient_accuracy_rotation qorient_accuracy_interp
+  qorient_accuracy_arcball)
