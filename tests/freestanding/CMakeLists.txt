@@ -10,3 +10,11 @@ foreach(h IN LISTS qorient_public_headers)
     COMMAND ${CMAKE_CXX_COMPILER} ${fs_flags} -ffreestanding -fno-exceptions -fno-rtti -x c++ -include ${h} /dev/null)
   set_tests_properties(header_${hn}_hosted header_${hn}_freestanding PROPERTIES LABELS "freestanding")
 endforeach()
+
+# Quaternion code rejects formats without 1.0 with a clear message (a compile that must fail, with that message).
+foreach(fmt q1_15 q1_31)
+  add_test(NAME quat_rejects_${fmt}
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${PROJECT_SOURCE_DIR}/lib/include -x c++ -include qorient/quat.hpp
+      -DQO_FMT=${fmt} ${CMAKE_CURRENT_SOURCE_DIR}/quat_rejects.cpp)
+  set_tests_properties(quat_rejects_${fmt} PROPERTIES LABELS "freestanding" PASS_REGULAR_EXPRESSION "cannot hold it")
+endforeach()

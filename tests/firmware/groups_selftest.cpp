@@ -1,0 +1,173 @@
+// Firmware self-test of every function group beyond the math functions: quaternion ops and conversions, Euler
+// (all 12 sequences, both frames), Rodrigues, slerp/nlerp, polar decomposition, affine and camera matrices, in
+// q2_30, q2_14 (rotations) and q16_16 (all groups), over deterministic inputs. Each group's results are folded into
+// a digest and compared with the host's (golden_groups.hpp; regenerate with `qorient_fw_groups_host --golden`):
+// the fixed-point results must be bit-identical on the host and on every target.
+#include <qorient/qorient.hpp>
+#include <qorient/affine.hpp>
+#include <qorient/camera.hpp>
+#include <qorient/euler.hpp>
+#include <qorient/polar.hpp>
+#include <qorient/rodrigues.hpp>
+#include <qorient/slerp.hpp>
+
+#include "fwtest.hpp"
+#include "golden_groups.hpp"
+
+#if !defined(QORIENT_FW_TARGET)
+#include <cstring>
+#endif
+
+namespace {
+
+using namespace qorient;
+
+std::uint32_t g_lcg = 777u;
+std::uint32_t next_u32() {
+  g_lcg = g_lcg * 1664525u + 1013904223u;
+  return g_lcg;
+}
+// A value in [-1, 1) with full fraction bits of T.
+template <typename T>
+T unit_value() {
+  using S = typename T::storage_type;
+  const std::int64_t r = detail::floor_shift<std::int64_t>(static_cast<std::int32_t>(next_u32()), 31 - T::frac_bits);
+  return T::from_raw(static_cast<S>(r));
+}
+template <typename T>
+quat<T> random_unit_quat() {
+  const quat<T> q{unit_value<T>(), unit_value<T>(), unit_value<T>(), unit_value<T>()};
+  return normalize(q).value;
+}
+template <typename T>
+vec3<T> random_vec() {
+  return {unit_value<T>(), unit_value<T>(), unit_value<T>()};
+}
+
+template <typename T>
+void add(fwtest::digest& d, T v) {
+  d.add(static_cast<std::uint64_t>(static_cast<std::int64_t>(v.raw())));
+}
+template <typename T>
+void add(fwtest::digest& d, const quat<T>& q) {
+  add(d, q.w), add(d, q.x), add(d, q.y), add(d, q.z);
+}
+template <typename T>
+void add(fwtest::digest& d, const vec3<T>& v) {
+  add(d, v.x), add(d, v.y), add(d, v.z);
+}
+template <typename T>
+void add(fwtest::digest& d, const mat3<T>& m) {
+  for (const T& v : m.m) add(d, v);
+}
+template <typename T>
+void add(fwtest::digest& d, const mat4<T>& m) {
+  for (const T& v : m.m) add(d, v);
+}
+
+template <typename T>
+std::uint64_t quat_group(unsigned n) {
+  fwtest::digest d;
+  for (unsigned i = 0; i < n; ++i) {
+    const quat<T> a = random_unit_quat<T>(), b = random_unit_quat<T>();
+    const vec3<T> v = random_vec<T>();
+    add(d, a * b);
+    add(d, conjugate(a));
+    add(d, rotate(a, v));
+    add(d, to_mat3(a));
+    add(d, from_mat3(to_mat3(b)));
+    const axis_angle<T> aa = to_axis_angle(a);
+    add(d, aa.axis);
+    add(d, aa.angle);
+    add(d, from_axis_angle(v, aa.angle).value);
+    add(d, angle_between(a, b));
+    add(d, rotation_between(v, rotate(b, v)).value);
+    add(d, rodrigues(v, aa.axis, aa.angle).value);
+    add(d, slerp(a, b, T(0.3)));
+    add(d, nlerp(a, b, T(0.7)));
+  }
+  return d.h;
+}
+
+template <typename T>
+std::uint64_t euler_group(unsigned n) {
+  fwtest::digest d;
+  for (unsigned i = 0; i < n; ++i) {
+    const quat<T> a = random_unit_quat<T>();
+    const euler_sequence seq = static_cast<euler_sequence>(i % 12);
+    const euler_frame frame = (i / 12) % 2 ? euler_frame::extrinsic : euler_frame::intrinsic;
+    const euler_decomposition<T> e = to_euler(a, seq, frame);
+    add(d, e.angles.first), add(d, e.angles.second), add(d, e.angles.third);
+    d.add(e.gimbal_lock ? 1 : 0);
+    add(d, from_euler(e.angles, seq, frame));
+  }
+  return d.h;
+}
+
+std::uint64_t matrix_group(unsigned n) {
+  using T = q16_16;
+  fwtest::digest d;
+  for (unsigned i = 0; i < n; ++i) {
+    const quat<T> a = random_unit_quat<T>(), b = random_unit_quat<T>();
+    const vec3<T> t = random_vec<T>() * T(4);
+    mat3<T> m = to_mat3(a);
+    m(0, 0) = m(0, 0) * T(1.5);
+    m(1, 1) = m(1, 1) * T(0.75);
+    const polar_decomposition<T> p = polar(m);
+    add(d, p.rotation), add(d, p.stretch);
+    d.add(static_cast<std::uint64_t>(p.code));
+    const mat4<T> m1 = translation(t) * rotation(a), m2 = rotation(b) * scaling(vec3<T>{T(2), T(1), T(0.5)});
+    add(d, m1 * m2);
+    add(d, inverse(m1).value);
+    add(d, interpolate_affine(m1, m2, T(0.25)).value);
+    add(d, look_at(t, vec3<T>{T(0), T(0), T(0)}, vec3<T>{T(0), T(1), T(0)}).value);
+    add(d, perspective(angle_t<T>(1.0), T(1.5), T(0.1), T(100)).value);
+  }
+  return d.h;
+}
+
+struct row {
+  const char* name;
+  std::uint64_t got;
+  std::uint64_t want;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const row r[] = {
+      {"quat_q2_30", quat_group<q2_30>(60), qorient_golden_groups::quat_q2_30},
+      {"quat_q2_14", quat_group<q2_14>(60), qorient_golden_groups::quat_q2_14},
+      {"quat_q16_16", quat_group<q16_16>(60), qorient_golden_groups::quat_q16_16},
+      {"euler_q2_30", euler_group<q2_30>(96), qorient_golden_groups::euler_q2_30},
+      {"euler_q2_14", euler_group<q2_14>(96), qorient_golden_groups::euler_q2_14},
+      {"euler_q16_16", euler_group<q16_16>(96), qorient_golden_groups::euler_q16_16},
+      {"matrix_q16_16", matrix_group(30), qorient_golden_groups::matrix_q16_16},
+  };
+#if !defined(QORIENT_FW_TARGET)
+  if (argc > 1 && std::strcmp(argv[1], "--golden") == 0) {
+    fw_puts("// Generated by `qorient_fw_groups_host --golden`: digests of tests/firmware/groups_selftest.cpp.\n");
+    fw_puts("#pragma once\n#include <cstdint>\nnamespace qorient_golden_groups {\n");
+    for (const row& x : r) {
+      fw_puts("constexpr std::uint64_t ");
+      fw_puts(x.name);
+      fw_puts(" = ");
+      fwtest::put_hex(x.got);
+      fw_puts("ull;\n");
+    }
+    fw_puts("}\n");
+    return 0;
+  }
+#else
+  (void)argc;
+  (void)argv;
+#endif
+  for (const row& x : r) {
+    fw_puts(x.name);
+    fw_puts(" digest ");
+    fwtest::put_hex(x.got);
+    fw_puts(x.got == x.want ? " ok\n" : " MISMATCH\n");
+    FW_CHECK(x.got == x.want);
+  }
+  return fwtest::finish();
+}
