@@ -117,4 +117,32 @@ BENCHMARK(FloatAtan2_libm);
 BENCHMARK(DoubleAtan2_qorient);
 BENCHMARK(DoubleAtan2_libm);
 
+// The single-precision kernels that the float functions use on Cortex-M0+/M4F (detail::flt::*_native), timed on
+// the host for comparison with the double-internal ones above (their target cost is counted by
+// tests/firmware/count-insns.sh).
+void FloatSinNative_qorient(benchmark::State& s) {
+  run1<float>(s, fin<float>().angle, [](float v) { return qorient::detail::flt::sin_native(v); });
+}
+void FloatSinWideNative_qorient(benchmark::State& s) {
+  run1<float>(s, fin<float>().wide, [](float v) { return qorient::detail::flt::sin_native(v); });
+}
+void FloatSinWideNativeIntReduce_qorient(benchmark::State& s) {
+  run1<float>(s, fin<float>().wide, [](float v) { return qorient::detail::flt::sin_native<true>(v); });
+}
+void FloatSincosNative_qorient(benchmark::State& s) {
+  run1<float>(s, fin<float>().angle, [](float v) { return qorient::detail::flt::sincos_native(v); });
+}
+void FloatAsinNative_qorient(benchmark::State& s) {
+  run1<float>(s, fin<float>().unit, [](float v) { return qorient::detail::flt::asin_native(v); });
+}
+void FloatAtan2Native_qorient(benchmark::State& s) {
+  run2<float>(s, [](float y, float x) { return qorient::detail::flt::atan2_native(y, x); });
+}
+BENCHMARK(FloatSinNative_qorient);
+BENCHMARK(FloatSinWideNative_qorient);
+BENCHMARK(FloatSinWideNativeIntReduce_qorient);
+BENCHMARK(FloatSincosNative_qorient);
+BENCHMARK(FloatAsinNative_qorient);
+BENCHMARK(FloatAtan2Native_qorient);
+
 }  // namespace

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <random>
 #include <string>
@@ -494,6 +495,198 @@ TYPED_TEST(MathFloat, MinMaxClampOrderAndPropagateNan) {
   EXPECT_TRUE(std::isnan(qorient::clamp(nan, T(-1), T(1))));
   EXPECT_EQ(qorient::clamp(T(0.25), nan, T(1)), T(0.25));
   EXPECT_EQ(qorient::clamp(std::numeric_limits<T>::infinity(), T(-1), T(1)), T(1));
+}
+
+// ------------------------------------------------------------------------------------- float-native kernels
+// detail::flt::*_native: the single-precision kernels the public float functions use on targets without double
+// hardware (Cortex-M0+, M4F). Swept here on the host with the same inputs and bounds as the public functions.
+namespace nat = qorient::detail::flt;
+
+// Both argument reductions: float Cody-Waite (FPU targets) and integer (IntReduce = true, for FPU-less cores).
+template <bool I>
+void sweep_native_sin_cos() {
+  const std::string tag = I ? "_native<int>" : "_native";
+  error_meter<float> ms("sin" + tag, 2.0), mc("cos" + tag, 2.0);
+  auto add = [&](float x) {
+    ms.add(x, nat::sin_native<I>(x), std::sin(static_cast<ld>(x)));
+    mc.add(x, nat::cos_native<I>(x), std::cos(static_cast<ld>(x)));
+  };
+  for (float x : trig_inputs_in_domain<float>()) add(x);
+  // Every 5th float in [1, 8), and the 40 floats either side of every multiple of pi/2 up to 6144 (the range of
+  // the native reductions).
+  for (std::uint32_t b = 0x3f800000u; b < 0x41000000u; b += 5) add(__builtin_bit_cast(float, b));
+  for (long k = 1; k <= 3912; ++k) {
+    const float c = static_cast<float>(static_cast<ld>(k) * 1.57079632679489661923132169163975144L);
+    for (int d = -40; d <= 40; ++d) add(d < 0 ? next_down(c, -d) : next_up(c, d));
+  }
+  ms.report();
+  mc.report();
+}
+TEST(MathFloatNative, SinCosWithinTwoUlpOnDomain) { sweep_native_sin_cos<false>(); }
+TEST(MathFloatNative, SinCosWithIntegerReductionWithinTwoUlpOnDomain) { sweep_native_sin_cos<true>(); }
+
+TEST(MathFloatNative, SinCosKeepTheBoundBeyondDomain) {
+  error_meter<float> ms("sin_native(huge)", 2.0), mc("cos_native(huge)", 2.0);
+  std::vector<float> xs = trig_inputs_beyond_domain<float>();
+  for (float x : {6143.0f, 6144.0f, next_up(6144.0f, 1), 6145.0f, -6144.0f, next_down(-6144.0f, 1)}) xs.push_back(x);
+  for (float x : xs) {
+    ms.add(x, nat::sin_native(x), std::sin(static_cast<ld>(x)));
+    mc.add(x, nat::cos_native(x), std::cos(static_cast<ld>(x)));
+    ms.add(x, nat::sin_native<true>(x), std::sin(static_cast<ld>(x)));
+    mc.add(x, nat::cos_native<true>(x), std::cos(static_cast<ld>(x)));
+  }
+  ms.report();
+  mc.report();
+}
+
+template <bool I>
+long native_sin_cos_mismatches() {
+  long bad = 0;
+  std::vector<float> xs = trig_inputs_in_domain<float>();
+  for (float x : trig_inputs_beyond_domain<float>()) xs.push_back(x);
+  for (float x : xs) {
+    const float s = nat::sin_native<I>(x), c = nat::cos_native<I>(x);
+    const qorient::sin_cos<float> sc = nat::sincos_native<I>(x);
+    if (!(sc.sin == s && std::signbit(sc.sin) == std::signbit(s) && sc.cos == c)) ++bad;
+    if (nat::sin_native<I>(-x) != -s || nat::cos_native<I>(-x) != c) ++bad;
+  }
+  return bad;
+}
+
+TEST(MathFloatNative, SinCosSpecialValuesSymmetryAndSincos) {
+  using L = std::numeric_limits<float>;
+  EXPECT_EQ(nat::sin_native(0.0f), 0.0f);
+  EXPECT_FALSE(std::signbit(nat::sin_native(0.0f)));
+  EXPECT_TRUE(std::signbit(nat::sin_native(-0.0f)));
+  EXPECT_EQ(nat::cos_native(-0.0f), 1.0f);
+  EXPECT_EQ(nat::sin_native(-L::denorm_min()), -L::denorm_min());
+  for (float x : {L::infinity(), -L::infinity(), L::quiet_NaN()}) {
+    EXPECT_TRUE(std::isnan(nat::sin_native(x)));
+    EXPECT_TRUE(std::isnan(nat::cos_native(x)));
+    EXPECT_TRUE(std::isnan(nat::sincos_native(x).sin));
+    EXPECT_TRUE(std::isnan(nat::sincos_native(x).cos));
+  }
+  EXPECT_EQ(native_sin_cos_mismatches<false>(), 0);
+  EXPECT_EQ(native_sin_cos_mismatches<true>(), 0);
+}
+
+TEST(MathFloatNative, Atan2WithinTwoUlpAndSpecialValues) {
+  std::mt19937_64 g(15);
+  error_meter<float> m("atan2_native", 2.0), mi("atan2_native<int>", 2.0);  // Dekker / integer exact products
+  auto add = [&](float y, float x) {
+    const ld ref = std::atan2(static_cast<ld>(y), static_cast<ld>(x));
+    m.add2(y, x, nat::atan2_native(y, x), ref);
+    mi.add2(y, x, nat::atan2_native<true>(y, x), ref);
+  };
+  const int n = spec<float>::n;
+  const ld pi = 3.14159265358979323846264338327950288L;
+  for (int i = 0; i <= 2 * n; ++i) {
+    const ld th = -pi + 2 * pi * i / (2 * n);
+    for (ld r : {1.0L, 0x1p-20L, 0x1p30L, 0x1p-130L})
+      add(static_cast<float>(r * std::sin(th)), static_cast<float>(r * std::cos(th)));
+  }
+  std::uniform_int_distribution<std::uint32_t> bits(0, 0x7f7fffffu);  // every finite magnitude, uniform in bits
+  for (int i = 0; i < 4 * n; ++i) {
+    const float y = __builtin_bit_cast(float, bits(g)), x = __builtin_bit_cast(float, bits(g));
+    add(i & 1 ? -y : y, i & 2 ? -x : x);
+  }
+  for (int i = 0; i < n; ++i) {  // ratios near the table nodes j/32 and near 1/4, 1
+    const float a = random_magnitude<float>(g, -20, 20);
+    const float t = static_cast<float>((i % 33) / 32.0L) + static_cast<float>((i % 7) - 3) * 0x1p-20f;
+    const float b = next_up(a * t, i % 5);
+    add(b, a);
+    add(-b, -a);
+    add(a, -b);
+  }
+  for (float y : edge_values<float>())
+    for (float x : edge_values<float>()) add(y, x);
+  m.report();
+  mi.report();
+  using L = std::numeric_limits<float>;
+  const float inf = L::infinity();
+  const float vals[] = {0.0f, -0.0f, 1.0f, -1.0f, 1e-30f, inf, -inf, L::denorm_min(), -L::max()};
+  for (float y : vals)
+    for (float x : vals) {
+      const float ref = static_cast<float>(std::atan2(static_cast<ld>(y), static_cast<ld>(x)));
+      for (const float got : {nat::atan2_native(y, x), nat::atan2_native<true>(y, x)}) {
+        EXPECT_EQ(got, ref) << "atan2_native(" << y << ", " << x << ")";
+        EXPECT_EQ(std::signbit(got), std::signbit(ref)) << "atan2_native(" << y << ", " << x << ")";
+      }
+    }
+  EXPECT_TRUE(std::isnan(nat::atan2_native(L::quiet_NaN(), 1.0f)));
+  EXPECT_TRUE(std::isnan(nat::atan2_native(1.0f, L::quiet_NaN())));
+}
+
+TEST(MathFloatNative, AsinAcosWithinTwoUlpAndClamp) {
+  std::mt19937_64 g(16);
+  error_meter<float> ma("asin_native", 2.0), mc("acos_native", 2.0), mai("asin_native<int>", 2.0),
+      mci("acos_native<int>", 2.0);
+  auto add = [&](float x) {
+    const ld rs = std::asin(static_cast<ld>(x)), rc = std::acos(static_cast<ld>(x));
+    ma.add(x, nat::asin_native(x), rs);
+    mc.add(x, nat::acos_native(x), rc);
+    mai.add(x, nat::asin_native<true>(x), rs);
+    mci.add(x, nat::acos_native<true>(x), rc);
+  };
+  const int n = spec<float>::n;
+  for (int i = 0; i <= 4 * n; ++i) add(static_cast<float>(-1.0L + 2.0L * i / (4 * n)));
+  for (int k = 1; k <= 20000; ++k) {  // the last values below 1, and around 1/2
+    add(next_down(1.0f, k));
+    add(-next_down(1.0f, k));
+    const float h = k <= 10000 ? next_down(0.5f, k) : next_up(0.5f, k - 10000);
+    add(h);
+    add(-h);
+  }
+  for (int i = 0; i < n; ++i) {
+    const float x = random_magnitude<float>(g, std::numeric_limits<float>::min_exponent - 24, -1);
+    add(i % 2 ? x : -x);
+  }
+  for (float x : {0.0f, -0.0f, 0x1p-12f, -0x1p-12f, next_down(0x1p-12f, 1)}) add(x);
+  ma.report();
+  mc.report();
+  mai.report();
+  mci.report();
+  using L = std::numeric_limits<float>;
+  const float pi = static_cast<float>(3.14159265358979323846264338327950288L);
+  const float pio2 = static_cast<float>(1.57079632679489661923132169163975144L);
+  for (float x : {1.0f, 1.5f, next_up(1.0f, 1), L::max(), L::infinity()}) {
+    EXPECT_EQ(nat::asin_native(x), pio2);
+    EXPECT_EQ(nat::asin_native(-x), -pio2);
+    EXPECT_EQ(nat::acos_native(x), 0.0f);
+    EXPECT_EQ(nat::acos_native(-x), pi);
+    EXPECT_EQ(nat::asin_native<true>(-x), -pio2);
+    EXPECT_EQ(nat::acos_native<true>(-x), pi);
+  }
+  EXPECT_EQ(nat::acos_native(0.0f), pio2);
+  EXPECT_EQ(nat::acos_native(-0.0f), pio2);
+  EXPECT_TRUE(std::signbit(nat::asin_native(-0.0f)));
+  EXPECT_TRUE(std::isnan(nat::asin_native(L::quiet_NaN())));
+  EXPECT_TRUE(std::isnan(nat::acos_native(L::quiet_NaN())));
+}
+
+TEST(MathFloatNative, RsqrtWithinOneUlpAndSpecialValues) {
+  error_meter<float> m("rsqrt_native", 1.0);
+  for (float x : sqrt_inputs<float>()) m.add(x, nat::rsqrt_native(x), 1.0L / std::sqrt(static_cast<ld>(x)));
+  m.report();
+  using L = std::numeric_limits<float>;
+  EXPECT_EQ(nat::rsqrt_native(0.0f), L::infinity());
+  EXPECT_EQ(nat::rsqrt_native(-0.0f), -L::infinity());
+  EXPECT_TRUE(std::isnan(nat::rsqrt_native(-2.0f)));
+  EXPECT_EQ(nat::rsqrt_native(L::infinity()), 0.0f);
+  EXPECT_TRUE(std::isnan(nat::rsqrt_native(L::quiet_NaN())));
+  EXPECT_EQ(nat::rsqrt_native(4.0f), 0.5f);
+}
+
+// The native kernels are constexpr too, with the same bits as at run time.
+TEST(MathFloatNative, ConstantEvaluationMatchesRuntime) {
+  constexpr float c[] = {nat::sin_native(2.5f),          nat::cos_native(-100.25f),     nat::sincos_native(7.75f).sin,
+                         nat::atan2_native(0.3f, -0.75f), nat::asin_native(0.875f),      nat::acos_native(-0.3125f),
+                         nat::rsqrt_native(3.0f),         nat::sin_native(1e5f),         nat::cos_native<true>(-100.25f)};
+  volatile float v[] = {2.5f, -100.25f, 7.75f, 0.3f, -0.75f, 0.875f, -0.3125f, 3.0f, 1e5f};
+  const float r[] = {nat::sin_native(v[0]),         nat::cos_native(v[1]),  nat::sincos_native(v[2]).sin,
+                     nat::atan2_native(v[3], v[4]), nat::asin_native(v[5]), nat::acos_native(v[6]),
+                     nat::rsqrt_native(v[7]),       nat::sin_native(v[8]), nat::cos_native<true>(v[1])};
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(r[i], c[i]) << i;
 }
 
 // Every function is usable in constant expressions, and constant evaluation (which always takes the integer

@@ -3,8 +3,14 @@
 // instruction on targets that have one (x86 SSE2, ARM VFP, AArch64); elsewhere and in constant evaluation sqrt is a
 // correctly rounded integer algorithm. Requires IEEE-754 binary32/binary64, round-to-nearest, and no -ffast-math
 // (the code relies on exact rounding, e.g. the 1.5*2^52 round-to-integer trick and error-free transformations).
-// Float functions evaluate in double internally (as glibc's sinf does), so float results are identical on every
-// target with IEEE double arithmetic, hardware or soft-float.
+// Float functions evaluate in double internally (as glibc's sinf does) where double arithmetic is in hardware
+// (x86, AArch64, Cortex-M7): there float results are identical. On 32-bit ARM without double hardware (Cortex-M4F,
+// Cortex-M0+; QORIENT_DETAIL_FLOAT_NATIVE) sin, cos, sincos, atan2, asin, acos (and rsqrt on M4F) use the
+// single-precision kernels detail::flt::*_native instead: same bound, same special values, results that may differ
+// from the host's in the last bit. Instructions per call (`ctest -R insns -V` in a cortex-m4f / cortex-m0plus
+// build: QEMU, -O2), double-internal -> native: M4F float sin(0.7) 1469 -> 35, atan2(0.7, -0.3) 2301 -> 106;
+// M0 sin(0.7) 5308 -> 1364, atan2 5167 -> 3214 (0.7 needs no reduction; each soft-float operation costs ~100
+// instructions on M0, so there the reduction and the exact products are integer code).
 //
 // Worst errors quoted below are measured by tests/lib/math_float_test.cpp against x87 long double references over
 // its dense grids, random and edge values (0.4-1.2 million points per function and type; 37,500 beyond the trig domain): run
@@ -31,6 +37,18 @@
 #endif
 #if (__ARM_FP & 8)
 #define QORIENT_DETAIL_HW_SQRT_F64 1
+#endif
+#endif
+
+// Float functions in single precision (detail::flt::*_native) where double arithmetic would be soft-float: 32-bit
+// ARM with no FPU or a single-precision one (Cortex-M0+, M4F). Elsewhere (x86, AArch64, Cortex-M7) they evaluate
+// in double and round once (detail::flt::*_dbl). Both families are constexpr and tested on the host.
+// rsqrt stays in double without an FPU: there the integer double sqrt takes fewer instructions than the float
+// Newton step.
+#if defined(__arm__) && !(defined(__ARM_FP) && (__ARM_FP & 8))
+#define QORIENT_DETAIL_FLOAT_NATIVE 1
+#if defined(__ARM_FP)
+#define QORIENT_DETAIL_FLOAT_NATIVE_RSQRT 1
 #endif
 #endif
 
@@ -526,6 +544,431 @@ constexpr dd sqrt_one_minus_sq(double ax) noexcept {
   return {s, (((w.hi - ss.hi) - ss.lo) + w.lo) / (2.0 * s)};
 }
 
+// ---- float functions evaluated in double (x86, AArch64, Cortex-M7; the public float functions there) ----------
+constexpr bool is_inf(float x) noexcept { return (to_bits(x) & 0x7fffffffu) == 0x7f800000u; }
+constexpr float rsqrt_dbl(float x) noexcept {
+  if (is_nan(x)) return x;
+  if (x == 0.0f) return sign_bit(x) ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
+  if (x < 0.0f) return std::numeric_limits<float>::quiet_NaN();
+  if (is_inf(x)) return 0.0f;
+  return static_cast<float>(1.0 / sqrt_any(static_cast<double>(x)));
+}
+
+constexpr float sin_dbl(float x) noexcept {
+  const double xd = x;
+  if (fabs(xd) <= 0x1p20) {
+    const reduced_f q = reduce_f(xd);
+    const double v[2] = {ksinf(q.r), kcosf(q.r)};  // both, then select: no data-dependent branch
+    return static_cast<float>(flip_sign(v[q.n & 1], q.n & 2));
+  }
+  if (is_nan(x)) return x;
+  if (is_inf(x)) return std::numeric_limits<float>::quiet_NaN();
+  return static_cast<float>(sin_from(reduce_large(xd)));
+}
+
+constexpr float cos_dbl(float x) noexcept {
+  const double xd = x;
+  if (fabs(xd) <= 0x1p20) {
+    const reduced_f q = reduce_f(xd);
+    const double v[2] = {kcosf(q.r), ksinf(q.r)};
+    return static_cast<float>(flip_sign(v[q.n & 1], (q.n + 1) & 2));
+  }
+  if (is_nan(x)) return x;
+  if (is_inf(x)) return std::numeric_limits<float>::quiet_NaN();
+  return static_cast<float>(cos_from(reduce_large(xd)));
+}
+
+constexpr sin_cos<float> sincos_dbl(float x) noexcept {
+  const double xd = x;
+  if (fabs(xd) <= 0x1p20) {
+    const reduced_f q = reduce_f(xd);
+    const double v[2] = {ksinf(q.r), kcosf(q.r)};
+    return {static_cast<float>(flip_sign(v[q.n & 1], q.n & 2)),
+            static_cast<float>(flip_sign(v[(q.n + 1) & 1], (q.n + 1) & 2))};
+  }
+  if (is_nan(x)) return {x, x};
+  if (is_inf(x)) return {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN()};
+  const reduced q = reduce_large(xd);
+  return {static_cast<float>(sin_from(q)), static_cast<float>(cos_from(q))};
+}
+
+constexpr float atan2_dbl(float y, float x) noexcept {
+  float out = 0.0f;
+  if (atan2_special(y, x, pi_f, pio2_f, pio4_f, three_pio4_f, out)) return out;
+  return static_cast<float>(atan2_core_f(fabs(static_cast<double>(y)), fabs(static_cast<double>(x)), sign_bit(x),
+                                         sign_bit(y)));
+}
+
+constexpr float asin_dbl(float x) noexcept {
+  if (is_nan(x)) return x;
+  const double xd = x, ax = fabs(xd);
+  if (ax >= 1.0) return with_sign(pio2_f, sign_bit(x));
+  return static_cast<float>(atan2_core_f(ax, sqrt_any(1.0 - xd * xd), false, sign_bit(x)));
+}
+
+constexpr float acos_dbl(float x) noexcept {
+  if (is_nan(x)) return x;
+  if (x >= 1.0f) return 0.0f;
+  if (x <= -1.0f) return pi_f;
+  const double xd = x;
+  return static_cast<float>(atan2_core_f(sqrt_any(1.0 - xd * xd), fabs(xd), sign_bit(x), false));
+}
+
+// ---- float-native kernels ----------------------------------------------------------------------------------------
+// Single-precision versions of the float functions, for targets whose FPU has no double precision (Cortex-M4F,
+// __ARM_FP without bit 3) or no FPU at all (Cortex-M0+), where the double-internal code above runs as soft-float
+// double. Error-free transformations (TwoSum, Dekker's product with a bit-mask split) carry the bits a float
+// cannot hold. Every product that may be contracted into an FMA (GCC's -ffp-contract=fast) is either exact or one
+// whose extra accuracy only helps, so the results keep the bound with and without contraction (math_float_test
+// passes built with -O2 -mfma -ffp-contract=fast and with -ffp-contract=off). They are selected for the public
+// functions on such targets (QORIENT_DETAIL_FLOAT_NATIVE) and swept by math_float_test on the host directly.
+struct ff {
+  float hi;
+  float lo;
+};
+constexpr ff two_sum_f(float a, float b) noexcept {
+  const float s = a + b;
+  const float bb = s - a;
+  return {s, (a - (s - bb)) + (b - bb)};
+}
+// 12 + 12-bit split by masking: every partial product is exact (no underflow for the magnitudes used here).
+constexpr ff two_prod_f(float a, float b) noexcept {
+  const float p = a * b;
+  const float ah = f32(to_bits(a) & 0xfffff000u), al = a - ah;
+  const float bh = f32(to_bits(b) & 0xfffff000u), bl = b - bh;
+  return {p, (((ah * bh - p) + ah * bl) + al * bh) + al * bl};
+}
+constexpr float flip_sign_f(float v, bool flip) noexcept { return f32(to_bits(v) ^ (flip ? 0x80000000u : 0u)); }
+
+// pi/2 = pio2f_1 + ... + pio2f_5 + O(2^-78): pio2f_1..4 have at most 12 significant bits, so k * pio2f_i is exact
+// for |k| < 2^12, and x - k*pio2f_1 - k*pio2f_2 is exact (Sterbenz; both terms on the grid of 2^-24) (Cody & Waite
+// 1980, with the four-part split of Muller, "Elementary Functions", ch. 11).
+constexpr float pio2f_1 = 0x1.92p+0f, pio2f_2 = 0x1.fb4p-12f, pio2f_3 = 0x1.444p-24f, pio2f_4 = 0x1.68cp-39f,
+                pio2f_5 = 0x1.1a6264p-54f;
+constexpr float two_over_pi_f = 0x1.45f306p-1f;
+constexpr float round_shift_f = 0x1.8p23f;  // (v + 1.5*2^23) - 1.5*2^23 rounds |v| < 2^22 to an integer
+constexpr std::uint32_t native_trig_max = 0x45c00000u;  // 6144: |k| <= 3912 < 2^12; beyond, the double path
+
+// x = n*pi/2 + (y + yy), |y| <= pi/4 (+ a few ulp), |yy| <= ulp(y); absolute error below 2^-70 for |x| <= 6144
+// (the closest float to a multiple of pi/2 there is 2^-27.8 away, so y + yy keeps ~40 correct bits).
+struct reduced_ff {
+  float y;
+  float yy;
+  int n;  // quadrant, 0..3
+};
+constexpr reduced_ff reduce_native(float x) noexcept {
+  if ((to_bits(x) & 0x7fffffffu) <= 0x3f490fdau) return {x, 0.0f, 0};  // |x| <= pi/4 (rounded down)
+  const float t = x * two_over_pi_f + round_shift_f;
+  const float k = t - round_shift_f;
+  const float a2 = (x - k * pio2f_1) - k * pio2f_2;  // exact
+  const ff s3 = two_sum_f(a2, -(k * pio2f_3));
+  const ff s4 = two_sum_f(s3.hi, -(k * pio2f_4));
+  return {s4.hi, (s3.lo + s4.lo) - k * pio2f_5, static_cast<int>(to_bits(t) & 3u)};
+}
+
+// The same reduction in integer arithmetic, for cores without an FPU (Cortex-M0+), where each soft-float operation
+// costs about 100 instructions: x = m 2^e, m * round(2^96 * 2/pi) exactly (three 24x32-bit products), the 64
+// fraction bits below the rounded quotient times round(2^64 * pi/4), truncated to y (24 bits) + yy (24 bits).
+// For pi/4 < |x| <= 6144; relative error of y + yy below 2^-33 (the fraction is kept to 2^-64, the result is at
+// least 2^-27.8).
+constexpr std::uint64_t mul64hi(std::uint64_t a, std::uint64_t b) noexcept {  // floor(a * b / 2^64)
+  const std::uint64_t a0 = a & 0xffffffffu, a1 = a >> 32, b0 = b & 0xffffffffu, b1 = b >> 32;
+  const std::uint64_t p01 = a0 * b1, p10 = a1 * b0;
+  const std::uint64_t mid = ((a0 * b0) >> 32) + (p01 & 0xffffffffu) + (p10 & 0xffffffffu);
+  return a1 * b1 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
+}
+constexpr reduced_ff reduce_native_int(float x) noexcept {
+  const std::uint32_t u = to_bits(x);
+  if ((u & 0x7fffffffu) <= 0x3f490fdau) return {x, 0.0f, 0};  // |x| <= pi/4
+  const std::uint64_t m = (u & 0x7fffffu) | 0x800000u;
+  const int e = static_cast<int>((u >> 23) & 0xffu) - 150;  // |x| = m 2^e, -24 <= e <= -11
+  // m * C, C = round(2^96 * 2/pi) = 0xA2F9836E'4E441529'FC2757D2, as a 120-bit number hi:lo.
+  const std::uint64_t t0 = m * 0xFC2757D2u, t1 = m * 0x4E441529u, t2 = m * 0xA2F9836Eu;
+  const std::uint64_t w1 = (t0 >> 32) + (t1 & 0xffffffffu);
+  const std::uint64_t lo = (w1 << 32) | (t0 & 0xffffffffu);
+  const std::uint64_t hi = t2 + (t1 >> 32) + (w1 >> 32);
+  const int sh = 96 - e - 64;  // binary point of hi:lo at bit 64 + sh, 43 <= sh <= 56
+  int k = static_cast<int>(hi >> sh);
+  std::uint64_t f = (hi << (64 - sh)) | (lo >> sh);  // fraction bits, 2^-1 first
+  bool fneg = false;
+  if ((f >> 63) != 0u) {  // fraction >= 1/2: round k up, fraction - 1
+    ++k;
+    f = ~f + 1u;
+    fneg = true;
+  }
+  const int lz = clz64(f);  // f != 0 (pi is irrational); lz <= 30 in this range
+  std::uint64_t r = mul64hi(f << lz, 0xC90FDAA22168C235ull);  // * round(2^64 pi/4): r = r 2^(-63-lz) = f pi/2
+  int ex = -63 - lz;
+  if ((r >> 63) == 0u) {
+    r <<= 1;
+    ex -= 1;
+  }
+  const bool neg = (u >> 31) != 0u;
+  const std::uint32_t sign = (neg != fneg) ? 0x80000000u : 0u;
+  const float y = f32(sign | (static_cast<std::uint32_t>(ex + 63 + 127) << 23) | (static_cast<std::uint32_t>(r >> 40) & 0x7fffffu));
+  std::uint32_t m2 = static_cast<std::uint32_t>(r >> 16) & 0xffffffu;  // the next 24 bits, weight 2^(ex + 16)
+  float yy = 0.0f;
+  if (m2 != 0u) {
+    const int l2 = clz64(m2) - 40;
+    m2 <<= l2;
+    yy = f32(sign | (static_cast<std::uint32_t>(ex + 16 + 23 - l2 + 127) << 23) | (m2 & 0x7fffffu));
+  }
+  return {y, yy, (neg ? -k : k) & 3};
+}
+
+// Near-minimax (Chebyshev-fitted with mpmath, float coefficients) on |y| <= 0.7855: sin y = y + y^3 p(y^2),
+// relative error 2^-28.2; cos y = 1 - y^2/2 + y^4 q(y^2), 2^-30.5.
+constexpr float ksin_native(float y, float yy) noexcept {
+  const float z = y * y;
+  const float p = -0x1.555556p-3f + z * (0x1.11110ep-7f + z * (-0x1.a013a8p-13f + z * 0x1.6dbdecp-19f));
+  return y + (y * z * p + (yy - (0.5f * z) * yy));  // sin(y + yy) = sin y + yy cos y
+}
+// a*b exactly as hi + lo (hi truncated to 24 bits, lo of the same sign, |lo| < ulp(hi)) from the integer product
+// of the significands: on FPU-less cores this replaces Dekker's product (nine soft-float operations). Falls back to
+// two_prod_f unless a, b are normal with 174 <= biased exponent sum <= 380 (hi and lo then normal).
+constexpr ff prod_int(float a, float b) noexcept {
+  const std::uint32_t ua = to_bits(a), ub = to_bits(b);
+  const int ea = static_cast<int>((ua >> 23) & 0xffu), eb = static_cast<int>((ub >> 23) & 0xffu);
+  if (ea == 0 || eb == 0 || ea + eb < 174 || ea + eb > 380) return two_prod_f(a, b);
+  const std::uint32_t ma = (ua & 0x7fffffu) | 0x800000u, mb = (ub & 0x7fffffu) | 0x800000u;
+  const std::uint32_t a1 = ma >> 12, a0 = ma & 0xfffu, b1 = mb >> 12, b0 = mb & 0xfffu;  // 12 x 12-bit products
+  const std::uint64_t sq = (std::uint64_t{a1 * b1} << 24) + (std::uint64_t{a1 * b0 + a0 * b1} << 12) +
+                           std::uint64_t{a0 * b0};  // in [2^46, 2^48)
+  const int e2 = ea + eb - 300;  // |a b| = sq 2^e2
+  const std::uint32_t sign = (ua ^ ub) & 0x80000000u;
+  const int top = (sq >> 47) != 0u ? 47 : 46;
+  const float hi = f32(sign | (static_cast<std::uint32_t>(e2 + top + 127) << 23) |
+                       (static_cast<std::uint32_t>(sq >> (top - 23)) & 0x7fffffu));
+  const std::uint64_t rem = sq & ((std::uint64_t{1} << (top - 23)) - 1u);
+  if (rem == 0u) return {hi, 0.0f};
+  const int l = clz64(rem);
+  const std::uint32_t ml = static_cast<std::uint32_t>(rem << (l - 40));
+  return {hi, f32(sign | (static_cast<std::uint32_t>(e2 + 63 - l + 127) << 23) | (ml & 0x7fffffu))};
+}
+template <bool Int>
+constexpr ff two_prod_n(float a, float b) noexcept {
+  if constexpr (Int) {
+    return prod_int(a, b);
+  } else {
+    return two_prod_f(a, b);
+  }
+}
+template <bool IntSquare>
+constexpr float kcos_native(float y, float yy) noexcept {
+  // exact y^2 (its rounding would cost 0.2 ULP)
+  const ff z = two_prod_n<IntSquare>(y, y);
+  const float hz = 0.5f * z.hi;
+  const float w = 1.0f - hz;
+  const float q = 0x1.555556p-5f + z.hi * (-0x1.6c16c0p-10f + z.hi * (0x1.a015c4p-16f + z.hi * -0x1.25243cp-22f));
+  // cos(y + yy) = cos y - yy sin y; (1 - w) - hz is the rounding error of w (exact, Sterbenz).
+  return w + (((1.0f - w) - hz) + ((z.hi * z.hi) * q - (0.5f * z.lo + y * yy)));
+}
+
+// Without an FPU (Cortex-M0+) the reduction and the exact products use integer arithmetic (reduce_native_int,
+// prod_int); with one (M4F) float Cody-Waite and Dekker's product. The template parameter selects it (both are
+// tested on the host).
+#if defined(__arm__) && !defined(__ARM_FP)
+inline constexpr bool native_int_reduce = true;
+#else
+inline constexpr bool native_int_reduce = false;
+#endif
+template <bool IntReduce>
+constexpr reduced_ff reduce_sel(float x) noexcept {
+  if constexpr (IntReduce) {
+    return reduce_native_int(x);
+  } else {
+    return reduce_native(x);
+  }
+}
+
+template <bool IntReduce = native_int_reduce>
+constexpr float sin_native(float x) noexcept {
+  const std::uint32_t ax = to_bits(x) & 0x7fffffffu;
+  if (ax < 0x39800000u) return x;  // |x| < 2^-12: |sin x - x| < 2^-26 |x|; keeps sin(-0) == -0, subnormals
+  if (ax > native_trig_max) return sin_dbl(x);  // huge, inf, NaN
+  const reduced_ff q = reduce_sel<IntReduce>(x);
+  const float v = (q.n & 1) ? kcos_native<IntReduce>(q.y, q.yy) : ksin_native(q.y, q.yy);
+  return flip_sign_f(v, (q.n & 2) != 0);
+}
+template <bool IntReduce = native_int_reduce>
+constexpr float cos_native(float x) noexcept {
+  const std::uint32_t ax = to_bits(x) & 0x7fffffffu;
+  if (ax < 0x39800000u) return 1.0f;  // |x| < 2^-12: 1 - cos x < 2^-25
+  if (ax > native_trig_max) return cos_dbl(x);
+  const reduced_ff q = reduce_sel<IntReduce>(x);
+  const float v = (q.n & 1) ? ksin_native(q.y, q.yy) : kcos_native<IntReduce>(q.y, q.yy);
+  return flip_sign_f(v, ((q.n + 1) & 2) != 0);
+}
+template <bool IntReduce = native_int_reduce>
+constexpr sin_cos<float> sincos_native(float x) noexcept {
+  const std::uint32_t ax = to_bits(x) & 0x7fffffffu;
+  if (ax < 0x39800000u) return {x, 1.0f};
+  if (ax > native_trig_max) return {sin_dbl(x), cos_dbl(x)};
+  const reduced_ff q = reduce_sel<IntReduce>(x);
+  const float s = ksin_native(q.y, q.yy), c = kcos_native<IntReduce>(q.y, q.yy);
+  return {flip_sign_f((q.n & 1) ? c : s, (q.n & 2) != 0), flip_sign_f((q.n & 1) ? s : c, ((q.n + 1) & 2) != 0)};
+}
+
+// atan(j/32), j = 8..32, as hi + lo.
+inline constexpr float atan32_hi[25] = {
+    0x1.f5b760p-3f, 0x1.18bf5ap-2f, 0x1.362774p-2f, 0x1.530adap-2f, 0x1.6f6194p-2f, 0x1.8b24d4p-2f, 0x1.a64eecp-2f,
+    0x1.c0db4cp-2f, 0x1.dac670p-2f, 0x1.f40dd0p-2f, 0x1.0657eap-1f, 0x1.1255dap-1f, 0x1.1e00bap-1f, 0x1.2958e6p-1f,
+    0x1.345f02p-1f, 0x1.3f13fcp-1f, 0x1.4978fap-1f, 0x1.538f58p-1f, 0x1.5d5898p-1f, 0x1.66d664p-1f, 0x1.700a7cp-1f,
+    0x1.78f6bcp-1f, 0x1.819d0cp-1f, 0x1.89ff60p-1f, 0x1.921fb6p-1f};
+inline constexpr float atan32_lo[25] = {
+    -0x1.b4dfc8p-29f, 0x1.85f8bcp-29f, -0x1.1f0286p-27f, -0x1.ab8caep-28f, 0x1.e4def0p-30f, -0x1.ad7936p-28f,
+    0x1.e611fep-29f,  0x1.29d93ep-27f, 0x1.586ed4p-28f,  0x1.6a8282p-27f,  -0x1.6499e6p-26f, -0x1.010b56p-27f,
+    0x1.7bdfd6p-26f,  -0x1.b3dc74p-27f, -0x1.98e422p-28f, -0x1.d85a42p-27f, 0x1.934f70p-28f, -0x1.1dbe78p-27f,
+    0x1.c5a6c6p-27f,  -0x1.b707dep-27f, 0x1.5e118cp-27f,  -0x1.516750p-28f, -0x1.1d4eb6p-26f, -0x1.501c10p-30f,
+    -0x1.777a5cp-26f};
+// Offsets for the octant fix-up, indexed by swap + 2 xneg: 0, pi/2, pi, pi/2 as hi + lo.
+inline constexpr float atan2_off_hi[4] = {0.0f, 0x1.921fb6p+0f, 0x1.921fb6p+1f, 0x1.921fb6p+0f};
+inline constexpr float atan2_off_lo[4] = {0.0f, -0x1.777a5cp-25f, -0x1.777a5cp-24f, -0x1.777a5cp-25f};
+
+// Angle of (a + al, b + bl), a, b >= 0 finite, a + b > 0, |al| <= ulp(a), |bl| <= ulp(b), reflected for x < 0
+// (xneg) and y < 0 (yneg). Comparisons are on the bits (integer compares; soft-float ones cost a call on M0).
+// t = min/max; t < 1/4: atan t = t + t^3 p(t^2) (Chebyshev-fitted, 2^-30.6 relative) with t's rounding error tl
+// from Dekker's residual; else atan t = atan c + atan v, c = j/32 nearest, v = (b - c a)/(a + c b), |v| <= 1/64,
+// Taylor to v^5 (Gal's table method, as atan2_core), where b - c a is formed exactly from a split of a, so t's
+// rounding does not enter. The octant offset is added with TwoSum; the result is rounded once.
+// Lo: al, bl may be nonzero (asin, acos); false for atan2, which saves the terms on M0. Int: integer exact products.
+template <bool Lo, bool Int>
+constexpr float atan2_core_native(float b, float bl, float a, float al, bool xneg, bool yneg) noexcept {
+  const bool swap = to_bits(b) > to_bits(a);
+  if (swap) {
+    const float t1 = a, t2 = al;
+    a = b;
+    al = bl;
+    b = t1;
+    bl = t2;
+  }
+  if (to_bits(a) < 0x21800000u) {  // a < 2^-60: keep the partial products away from underflow (exact scaling)
+    a *= 0x1p100f;
+    al *= 0x1p100f;
+    b *= 0x1p100f;
+    bl *= 0x1p100f;
+  }
+  const float t = b / a;
+  float rh = t, rl = 0.0f;
+  if (to_bits(t) < 0x3e800000u) {  // t < 1/4
+    // tl = (b + bl)/(a + al) - t to first order; below the thresholds t alone is within 0.5 ULP (and the partial
+    // products would not all be normal numbers).
+    float tl = 0.0f;
+    if (to_bits(b) >= 0x18800000u && to_bits(t) >= 0x0d800000u) {  // b >= 2^-78, t >= 2^-100
+      const ff pa = two_prod_n<Int>(t, a);
+      tl = (Lo ? ((b - pa.hi) - pa.lo) + (bl - t * al) : (b - pa.hi) - pa.lo) / a;
+    }
+    const float w = t * t;
+    const float p = -0x1.555556p-2f + w * (0x1.999c44p-3f + w * (-0x1.256566p-3f + w * (0x1.f06110p-4f + w * -0x1.528864p-3f)));
+    rl = t * w * p + (tl - tl * w);  // atan(t + tl) = atan t + tl / (1 + t^2)
+  } else {
+    const float u = t * 32.0f + round_shift_f;
+    const int j = static_cast<int>(to_bits(u) & 63u);  // round(32 t), 8..32
+    const float c = (u - round_shift_f) * 0x1p-5f;  // at most 5 significant bits
+    if (to_bits(a) >= 0x7e800000u) {  // a >= 2^126: a + c*b would overflow (b >= a/4 here, so no underflow)
+      a *= 0.25f;
+      al *= 0.25f;
+      b *= 0.25f;
+      bl *= 0.25f;
+    }
+    const float ah = f32(to_bits(a) & 0xffffffe0u), am = a - ah;  // 19 + 5 bits: c*ah, c*am exact
+    // b - c*ah is exact (Sterbenz: c a is within 7% of b), so num has a relative error of 2^-24 only.
+    const float num = Lo ? ((b - c * ah) - c * am) + (bl - c * al) : (b - c * ah) - c * am;
+    const float v = num / (a + c * b);
+    const float z = v * v;
+    rh = atan32_hi[j - 8];
+    rl = (v + v * z * (-0x1.555556p-2f + z * 0x1.99999ap-3f)) + atan32_lo[j - 8];
+  }
+  const int o = static_cast<int>(swap) + 2 * static_cast<int>(xneg);
+  float res = rh + rl;
+  if (o != 0) {
+    const bool neg = swap != xneg;
+    const ff h = two_sum_f(atan2_off_hi[o], flip_sign_f(rh, neg));
+    res = h.hi + (h.lo + (atan2_off_lo[o] + flip_sign_f(rl, neg)));
+  }
+  return flip_sign_f(res, yneg);
+}
+
+// atan2 with the special cases of atan2_special, decided on the bits.
+template <bool Int = native_int_reduce>
+constexpr float atan2_native(float y, float x) noexcept {
+  const std::uint32_t ax = to_bits(x) & 0x7fffffffu, ay = to_bits(y) & 0x7fffffffu;
+  const bool xneg = sign_bit(x), yneg = sign_bit(y);
+  if (ax > 0x7f800000u) return x;
+  if (ay > 0x7f800000u) return y;
+  if (ay == 0u) return flip_sign_f(xneg ? pi_f : 0.0f, yneg);
+  if (ax == 0u || ay == 0x7f800000u) {
+    if (ax == 0x7f800000u) return flip_sign_f(xneg ? three_pio4_f : pio4_f, yneg);
+    return flip_sign_f(pio2_f, yneg);
+  }
+  if (ax == 0x7f800000u) return flip_sign_f(xneg ? pi_f : 0.0f, yneg);
+  return atan2_core_native<false, Int>(f32(ay), 0.0f, f32(ax), 0.0f, xneg, yneg);
+}
+
+// sqrt(1 - x^2) as hi + lo for 0 <= x < 1, with 1 - x^2 formed exactly ((1 - x)(1 + x) for x >= 1/2).
+template <bool Int>
+constexpr ff sqrt_one_minus_sq_f(float ax) noexcept {
+  ff w{0.0f, 0.0f};
+  if (to_bits(ax) >= 0x3f000000u) {  // ax >= 1/2
+    const float u = 1.0f - ax;  // exact
+    const ff v = two_sum_f(1.0f, ax);
+    const ff p = two_prod_n<Int>(u, v.hi);
+    w = {p.hi, p.lo + u * v.lo};
+  } else {
+    const ff p = two_prod_n<Int>(ax, ax);
+    const ff d = two_sum_f(1.0f, -p.hi);
+    w = {d.hi, d.lo - p.lo};
+  }
+  const float s = sqrt_any(w.hi);
+  const ff ss = two_prod_n<Int>(s, s);
+  return {s, (((w.hi - ss.hi) - ss.lo) + w.lo) / (2.0f * s)};
+}
+template <bool Int = native_int_reduce>
+constexpr float asin_native(float x) noexcept {
+  const std::uint32_t ux = to_bits(x) & 0x7fffffffu;
+  if (ux > 0x7f800000u) return x;  // NaN
+  if (ux >= 0x3f800000u) return flip_sign_f(pio2_f, sign_bit(x));  // |x| >= 1: clamp
+  if (ux < 0x39800000u) return x;  // |x| < 2^-12: |asin x - x| < 2^-25 |x|
+  const float ax = f32(ux);
+  const ff s = sqrt_one_minus_sq_f<Int>(ax);
+  return atan2_core_native<true, Int>(ax, 0.0f, s.hi, s.lo, false, sign_bit(x));
+}
+template <bool Int = native_int_reduce>
+constexpr float acos_native(float x) noexcept {
+  const std::uint32_t ux = to_bits(x) & 0x7fffffffu;
+  if (ux > 0x7f800000u) return x;
+  if (ux >= 0x3f800000u) return sign_bit(x) ? pi_f : 0.0f;
+  const float ax = f32(ux);
+  const ff s = sqrt_one_minus_sq_f<Int>(ax);
+  return atan2_core_native<true, Int>(s.hi, s.lo, ax, 0.0f, sign_bit(x), false);
+}
+
+// 1/sqrt(x) for finite x > 0: x scaled to [1, 4), y0 = 1/sqrt, one Newton step y0 + y0 (1 - x y0^2) / 2 with the
+// residual from exact products (as the double rsqrt).
+constexpr float rsqrt_native_pos(float x) noexcept {
+  int adj = 0;
+  if (x < 0x1p-100f) {
+    x *= 0x1p50f;
+    adj = 25;
+  }
+  const int e = static_cast<int>(to_bits(x) >> 23) - 127;
+  const int j = e >= 0 ? e / 2 : -((1 - e) / 2);  // floor(e / 2)
+  const float xm = f32(to_bits(x) - (static_cast<std::uint32_t>(static_cast<std::int32_t>(2 * j)) << 23));  // [1, 4)
+  const float y0 = 1.0f / sqrt_any(xm);
+  const ff p = two_prod_f(y0, y0);
+  const ff q = two_prod_f(xm, p.hi);
+  const float r = ((1.0f - q.hi) - q.lo) - xm * p.lo;
+  const float y = y0 + 0.5f * y0 * r;
+  return y * f32(static_cast<std::uint32_t>(adj - j + 127) << 23);
+}
+constexpr float rsqrt_native(float x) noexcept {
+  if (is_nan(x)) return x;
+  if (x == 0.0f) return sign_bit(x) ? -std::numeric_limits<float>::infinity() : std::numeric_limits<float>::infinity();
+  if (x < 0.0f) return std::numeric_limits<float>::quiet_NaN();
+  if (is_inf(x)) return 0.0f;
+  return rsqrt_native_pos(x);
+}
+
 }  // namespace flt
 }  // namespace detail
 
@@ -575,14 +1018,13 @@ constexpr double sqrt(double x) noexcept { return detail::flt::sqrt_any(x); }
 // rsqrt(x) = 1/sqrt(x). rsqrt(+0) == +inf, rsqrt(-0) == -inf, rsqrt(x < 0) is NaN, rsqrt(+inf) == +0, NaN
 // propagates. float: 1/sqrt in double, rounded once. double: x scaled to [1, 4), y0 = 1/sqrt, one Newton step with
 // the residual 1 - x*y0^2 computed by exact products (Markstein-style correction).
-// Measured worst error: float 0.500 ULP, double 0.500 ULP (bound asserted: 1 ULP).
+// Measured worst error: float 0.500 ULP, double 0.500 ULP, float-native (M4F) 0.500 ULP (bound asserted: 1 ULP).
 constexpr float rsqrt(float x) noexcept {
-  if (isnan(x)) return x;
-  if (x == 0.0f) return detail::flt::sign_bit(x) ? -std::numeric_limits<float>::infinity()
-                                                 : std::numeric_limits<float>::infinity();
-  if (x < 0.0f) return std::numeric_limits<float>::quiet_NaN();
-  if (isinf(x)) return 0.0f;
-  return static_cast<float>(1.0 / detail::flt::sqrt_any(static_cast<double>(x)));
+#if defined(QORIENT_DETAIL_FLOAT_NATIVE_RSQRT)
+  return detail::flt::rsqrt_native(x);
+#else
+  return detail::flt::rsqrt_dbl(x);
+#endif
 }
 constexpr double rsqrt(double x) noexcept {
   using namespace detail::flt;
@@ -615,44 +1057,29 @@ constexpr double rsqrt(double x) noexcept {
 //   float  sin 0.502, cos 0.502 ULP for |x| <= 4096; 0.500 / 0.500 ULP on random |x| up to FLT_MAX;
 //   double sin 0.757, cos 0.752 ULP for |x| <= 2^20; 0.729 / 0.756 ULP on random |x| up to DBL_MAX (including
 //   Muller's worst case for the reduction, 6381956970095103 * 2^797).
+//   float-native (M0/M4F; own reduction for |x| <= 6144, beyond it the double path): sin 0.790, cos 0.786 ULP
+//   (both reductions; 0.758 / 0.733 when built with -mfma -ffp-contract=fast).
 // Speed (x86-64, tests/bench/math_float_bench.cpp): float sin/cos/sincos about 0.7x glibc's time, double about 1x.
 constexpr float sin(float x) noexcept {
-  using namespace detail::flt;
-  const double xd = x;
-  if (fabs(xd) <= 0x1p20) {
-    const reduced_f q = reduce_f(xd);
-    const double v[2] = {ksinf(q.r), kcosf(q.r)};  // both, then select: no data-dependent branch
-    return static_cast<float>(flip_sign(v[q.n & 1], q.n & 2));
-  }
-  if (is_nan(x)) return x;
-  if (isinf(x)) return std::numeric_limits<float>::quiet_NaN();
-  return static_cast<float>(sin_from(reduce_large(xd)));
+#if defined(QORIENT_DETAIL_FLOAT_NATIVE)
+  return detail::flt::sin_native(x);
+#else
+  return detail::flt::sin_dbl(x);
+#endif
 }
 constexpr float cos(float x) noexcept {
-  using namespace detail::flt;
-  const double xd = x;
-  if (fabs(xd) <= 0x1p20) {
-    const reduced_f q = reduce_f(xd);
-    const double v[2] = {kcosf(q.r), ksinf(q.r)};
-    return static_cast<float>(flip_sign(v[q.n & 1], (q.n + 1) & 2));
-  }
-  if (is_nan(x)) return x;
-  if (isinf(x)) return std::numeric_limits<float>::quiet_NaN();
-  return static_cast<float>(cos_from(reduce_large(xd)));
+#if defined(QORIENT_DETAIL_FLOAT_NATIVE)
+  return detail::flt::cos_native(x);
+#else
+  return detail::flt::cos_dbl(x);
+#endif
 }
 constexpr sin_cos<float> sincos(float x) noexcept {
-  using namespace detail::flt;
-  const double xd = x;
-  if (fabs(xd) <= 0x1p20) {
-    const reduced_f q = reduce_f(xd);
-    const double v[2] = {ksinf(q.r), kcosf(q.r)};
-    return {static_cast<float>(flip_sign(v[q.n & 1], q.n & 2)),
-            static_cast<float>(flip_sign(v[(q.n + 1) & 1], (q.n + 1) & 2))};
-  }
-  if (is_nan(x)) return {x, x};
-  if (isinf(x)) return {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN()};
-  const reduced q = reduce_large(xd);
-  return {static_cast<float>(sin_from(q)), static_cast<float>(cos_from(q))};
+#if defined(QORIENT_DETAIL_FLOAT_NATIVE)
+  return detail::flt::sincos_native(x);
+#else
+  return detail::flt::sincos_dbl(x);
+#endif
 }
 
 constexpr double sin(double x) noexcept {
@@ -685,14 +1112,14 @@ constexpr sin_cos<double> sincos(double x) noexcept {
 // atan2(y, x) in [-pi, pi]; special values as C99 Annex F: atan2(+-0, +0) == +-0, atan2(+-0, -0) == +-pi,
 // atan2(+-0, x < 0) == +-pi, atan2(y != 0, +-0) == +-pi/2, atan2(+-inf, +inf) == +-pi/4, atan2(+-inf, -inf) ==
 // +-3pi/4, atan2(+-y, +inf) == +-0, atan2(+-y, -inf) == +-pi for finite y; NaN propagates. Algorithm: see
-// detail::flt::atan2_core (double) and atan2_core_f (float, in double). Measured worst error: float 0.500 ULP,
-// double 0.505 ULP (bound asserted: 2 ULP).
+// detail::flt::atan2_core (double), atan2_core_f (float, in double) and atan2_core_native (float on M0/M4F).
+// Measured worst error: float 0.500 ULP, double 0.505 ULP, float-native 0.549 ULP (bound asserted: 2 ULP).
 constexpr float atan2(float y, float x) noexcept {
-  using namespace detail::flt;
-  float out = 0.0f;
-  if (atan2_special(y, x, pi_f, pio2_f, pio4_f, three_pio4_f, out)) return out;
-  return static_cast<float>(atan2_core_f(fabs(static_cast<double>(y)), fabs(static_cast<double>(x)), sign_bit(x),
-                                         sign_bit(y)));
+#if defined(QORIENT_DETAIL_FLOAT_NATIVE)
+  return detail::flt::atan2_native(y, x);
+#else
+  return detail::flt::atan2_dbl(y, x);
+#endif
 }
 constexpr double atan2(double y, double x) noexcept {
   using namespace detail::flt;
@@ -710,21 +1137,21 @@ constexpr double atan2(double y, double x) noexcept {
 // 1 - x^2 formed exactly ((1 - |x|)(1 + |x|) near 1), so accurate up to |x| = 1. Outside [-1, 1] the argument is
 // clamped to the domain (asin(1.5) == pi/2, acos(1.5) == 0, acos(-1.5) == pi; <cmath> gives NaN — a deliberate
 // deviation, for the clamp(dot, -1, 1) that rounding otherwise needs). asin(+-0) == +-0, NaN propagates.
-// Measured worst error: asin float 0.500, double 0.503 ULP; acos float 0.500, double 0.500 ULP (bound: 2 ULP).
+// Measured worst error: asin float 0.500, double 0.503 ULP; acos float 0.500, double 0.500 ULP; float-native
+// asin 0.576, acos 0.553 ULP (bound: 2 ULP).
 constexpr float asin(float x) noexcept {
-  using namespace detail::flt;
-  if (is_nan(x)) return x;
-  const double xd = x, ax = fabs(xd);
-  if (ax >= 1.0) return with_sign(pio2_f, sign_bit(x));
-  return static_cast<float>(atan2_core_f(ax, sqrt_any(1.0 - xd * xd), false, sign_bit(x)));
+#if defined(QORIENT_DETAIL_FLOAT_NATIVE)
+  return detail::flt::asin_native(x);
+#else
+  return detail::flt::asin_dbl(x);
+#endif
 }
 constexpr float acos(float x) noexcept {
-  using namespace detail::flt;
-  if (is_nan(x)) return x;
-  if (x >= 1.0f) return 0.0f;
-  if (x <= -1.0f) return pi_f;
-  const double xd = x;
-  return static_cast<float>(atan2_core_f(sqrt_any(1.0 - xd * xd), fabs(xd), sign_bit(x), false));
+#if defined(QORIENT_DETAIL_FLOAT_NATIVE)
+  return detail::flt::acos_native(x);
+#else
+  return detail::flt::acos_dbl(x);
+#endif
 }
 constexpr double asin(double x) noexcept {
   using namespace detail::flt;
