@@ -136,6 +136,9 @@ __attribute__((noinline)) void arcball_update_f() {
 __attribute__((noinline)) void sqrt_f() { g_fout = qorient::sqrt(g_fa); }
 __attribute__((noinline)) void sin_f() { g_fout = qorient::sin(g_fa); }
 __attribute__((noinline)) void atan2_f() { g_fout = qorient::atan2(g_fa, g_fb); }
+volatile float g_f2 = 2.0f, g_f09 = 0.9f;
+__attribute__((noinline)) void sin2_f() { g_fout = qorient::sin(g_f2); }
+__attribute__((noinline)) void asin_f() { g_fout = qorient::asin(g_f09); }
 
 inline constexpr entry k_entries[] = {
       {"empty", empty},
@@ -165,6 +168,8 @@ inline constexpr entry k_entries[] = {
       {"float sqrt", sqrt_f},
       {"float sin", sin_f},
       {"float atan2", atan2_f},
+      {"float sin(2) (reduced)", sin2_f},
+      {"float asin(0.9)", asin_f},
 };
 inline const entry* entries() { return k_entries; }
 inline constexpr unsigned entry_count() { return sizeof(k_entries) / sizeof(k_entries[0]); }
