@@ -16,3 +16,33 @@ if(QORIENT_LIBFIXMATH_INCLUDE AND QORIENT_LIBFIXMATH)
   target_link_libraries(qorient_math_bench PRIVATE ${QORIENT_LIBFIXMATH})
   target_compile_definitions(qorient_math_bench PRIVATE QORIENT_HAVE_LIBFIXMATH=1)
 endif()
+
+# Rotations beside Eigen 3.4 and GLM 0.9.9 (benchmark-only dependencies: Debian libeigen3-dev, libglm-dev).
+find_package(Eigen3 3.3 NO_MODULE)
+find_path(QORIENT_GLM_INCLUDE NAMES glm/glm.hpp)
+if(TARGET Eigen3::Eigen AND QORIENT_GLM_INCLUDE)
+  add_executable(qorient_rotation_bench rotation_bench.cpp)
+  target_include_directories(qorient_rotation_bench PRIVATE ${QORIENT_GLM_INCLUDE})
+  target_link_libraries(qorient_rotation_bench PRIVATE qorient::qorient Eigen3::Eigen benchmark::benchmark
+    benchmark::benchmark_main)
+endif()
+
+# Interpolation and camera matrices beside Eigen 3 and GLM (header-only peers, benchmark-only).
+find_package(Eigen3 NO_MODULE)
+find_path(QORIENT_GLM_INCLUDE NAMES glm/glm.hpp)
+if(TARGET Eigen3::Eigen AND QORIENT_GLM_INCLUDE)
+  add_executable(qorient_interp_bench interp_bench.cpp)
+  target_include_directories(qorient_interp_bench PRIVATE ${QORIENT_GLM_INCLUDE})
+  target_link_libraries(qorient_interp_bench PRIVATE qorient::qorient Eigen3::Eigen benchmark::benchmark
+                        benchmark::benchmark_main)
+endif()
+
+# Arcball drag update beside an Eigen reference, the 10M-update soak, and the callgrind driver
+# (tests/bench/arcball-callgrind.sh build/arcball-rel reports instructions per update).
+if(TARGET Eigen3::Eigen)
+  add_executable(qorient_arcball_bench arcball_bench.cpp)
+  target_link_libraries(qorient_arcball_bench PRIVATE qorient::qorient Eigen3::Eigen benchmark::benchmark
+    benchmark::benchmark_main)
+  add_executable(qorient_arcball_callgrind arcball_callgrind.cpp)
+  target_link_libraries(qorient_arcball_callgrind PRIVATE qorient::qorient Eigen3::Eigen)
+endif()

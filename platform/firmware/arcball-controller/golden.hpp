@@ -2,5 +2,5 @@
 #pragma once
 #include <cstdint>
 namespace arcball_golden {
-constexpr std::uint64_t reports = 0x5fda074175f6c96full;
+constexpr std::uint64_t reports = 0x1352ddf4aede39f0ull;
 }
