@@ -117,16 +117,22 @@ __attribute__((noinline)) void quat_to_euler() {
 // One arcball drag update (projection, rotation, composition) from a drag in progress.
 volatile std::int32_t g_px = 530, g_py = 490;
 template <typename T>
-__attribute__((noinline)) void arcball_update() {
+qorient::arcball<T, std::int32_t>& ball_of() {
   static qorient::arcball<T, std::int32_t> ball(qorient::arcball_viewport<std::int32_t>::circle(512, 512, 400));
-  if (!ball.dragging()) (void)ball.begin({500, 500});
-  const qorient::quat<T> q = ball.drag({g_px, g_py}).value;
+  return ball;
+}
+// The begin entry runs first (its own segment), so the update entry measures one drag of a drag in progress.
+template <typename T>
+__attribute__((noinline)) void arcball_begin() {
+  (void)ball_of<T>().begin({500, 500});
+}
+template <typename T>
+__attribute__((noinline)) void arcball_update() {
+  const qorient::quat<T> q = ball_of<T>().drag({g_px, g_py}).value;
   qio<T>::put(q);
 }
 __attribute__((noinline)) void arcball_update_f() {
-  static qorient::arcball<float, std::int32_t> ball(qorient::arcball_viewport<std::int32_t>::circle(512, 512, 400));
-  if (!ball.dragging()) (void)ball.begin({500, 500});
-  const qorient::quatf q = ball.drag({g_px, g_py}).value;
+  const qorient::quatf q = ball_of<float>().drag({g_px, g_py}).value;
   g_fqo[0] = q.w;
   g_fqo[1] = q.x;
   g_fqo[2] = q.y;
@@ -160,8 +166,11 @@ inline constexpr entry k_entries[] = {
       {"q2_14 quat normalize", quat_normalize<qorient::q2_14>},
       {"q2_30 slerp", quat_slerp<qorient::q2_30>},
       {"q2_30 Euler ZYX from quat", quat_to_euler<qorient::q2_30>},
+      {"q2_30 arcball begin", arcball_begin<qorient::q2_30>},
       {"q2_30 arcball update", arcball_update<qorient::q2_30>},
+      {"q2_14 arcball begin", arcball_begin<qorient::q2_14>},
       {"q2_14 arcball update", arcball_update<qorient::q2_14>},
+      {"float arcball begin", arcball_begin<float>},
       {"float quat product", quat_mul_f},
       {"float arcball update", arcball_update_f},
       {"float quat normalize", quat_normalize_f},
