@@ -52,7 +52,9 @@ class hidapi_device final : public device {
     const int err = errno;
     const std::string msg = to_utf8(hid_error(handle_));
     const status st = map_read_error(flavour_, msg, err);
-    return raw_result{-1, st, std::string(info_.backend) + " read " + info_.path + ": " + msg};
+    // hidapi 0.13's libusb backend has no hid_error text ("not implemented yet"): say what it usually means.
+    const std::string shown = msg.find("not implemented") != std::string::npos ? "read failed (device unplugged?)" : msg;
+    return raw_result{-1, st, std::string(info_.backend) + " read " + info_.path + ": " + shown};
   }
   void close_raw() override {
     if (handle_ != nullptr) hid_close(handle_);
