@@ -178,7 +178,7 @@ constexpr mat3<T> adjugate(const mat3<T>& a) noexcept {
 // Inverse of an affine matrix: [[L^-1, -L^-1 t], [0 0 0 1]], L^-1 = adj(L) / det(L) (the bottom row is taken as
 // 0 0 0 1). Status zero_length (value: identity) when det(L) == 0 or is not finite: the map flattens space.
 // Measured |inverse(M) M - I| for M = T R S (|t| <= 5, s in [0.5, 2]): float 3 ULP(1), double 3.2 ULP(1),
-// q16_16 3 LSB; grows with cond(L). Fixed: saturates when entries of L^-1 or the new translation leave T.
+// q16_16 3 LSB; grows with cond(L). Fixed: saturates when entries of L^-1 or the resulting translation leave T.
 template <typename T>
 constexpr result<mat4<T>> inverse(const mat4<T>& a) noexcept {
   const mat3<T> l = linear(a);
