@@ -1,7 +1,9 @@
 # Google Benchmark targets (not tests). Build with the `release` preset:
-#   cmake --preset release && cmake --build build/release --target qorient_math_bench && build/release/tests/bench/qorient_math_bench
+#   host-tools/quickstart bench   (builds the release preset and runs every qorient_*_bench)
 find_package(benchmark REQUIRED)
-find_package(PkgConfig)
+# Peers (benchmark-only dependencies, header-only): Debian libeigen3-dev (Eigen 3.4), libglm-dev (GLM 0.9.9).
+find_package(Eigen3 3.3 NO_MODULE)
+find_path(QORIENT_GLM_INCLUDE NAMES glm/glm.hpp)
 
 add_executable(qorient_math_bench
   math_fixed_bench.cpp
@@ -17,9 +19,7 @@ if(QORIENT_LIBFIXMATH_INCLUDE AND QORIENT_LIBFIXMATH)
   target_compile_definitions(qorient_math_bench PRIVATE QORIENT_HAVE_LIBFIXMATH=1)
 endif()
 
-# Rotations beside Eigen 3.4 and GLM 0.9.9 (benchmark-only dependencies: Debian libeigen3-dev, libglm-dev).
-find_package(Eigen3 3.3 NO_MODULE)
-find_path(QORIENT_GLM_INCLUDE NAMES glm/glm.hpp)
+# Rotations beside Eigen and GLM.
 if(TARGET Eigen3::Eigen AND QORIENT_GLM_INCLUDE)
   add_executable(qorient_rotation_bench rotation_bench.cpp)
   target_include_directories(qorient_rotation_bench PRIVATE ${QORIENT_GLM_INCLUDE})
@@ -27,9 +27,7 @@ if(TARGET Eigen3::Eigen AND QORIENT_GLM_INCLUDE)
     benchmark::benchmark_main)
 endif()
 
-# Interpolation and camera matrices beside Eigen 3 and GLM (header-only peers, benchmark-only).
-find_package(Eigen3 NO_MODULE)
-find_path(QORIENT_GLM_INCLUDE NAMES glm/glm.hpp)
+# Interpolation and camera matrices beside Eigen and GLM.
 if(TARGET Eigen3::Eigen AND QORIENT_GLM_INCLUDE)
   add_executable(qorient_interp_bench interp_bench.cpp)
   target_include_directories(qorient_interp_bench PRIVATE ${QORIENT_GLM_INCLUDE})
