@@ -60,6 +60,15 @@ inline int finish() {
   return g_failed == 0 ? 0 : 1;
 }
 
+// The deterministic input sequence of the self-tests (Numerical Recipes' 32-bit LCG), the same on every target.
+struct lcg {
+  std::uint32_t state;
+  std::uint32_t next() {
+    state = state * 1664525u + 1013904223u;
+    return state;
+  }
+};
+
 // FNV-1a over 64-bit words: a digest of a long sequence of results, compared against the host's.
 struct digest {
   std::uint64_t h = 0xcbf29ce484222325ull;

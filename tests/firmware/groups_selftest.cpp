@@ -22,11 +22,8 @@ namespace {
 
 using namespace qorient;
 
-std::uint32_t g_lcg = 777u;
-std::uint32_t next_u32() {
-  g_lcg = g_lcg * 1664525u + 1013904223u;
-  return g_lcg;
-}
+fwtest::lcg g_inputs{777u};
+std::uint32_t next_u32() { return g_inputs.next(); }
 // A value in [-1, 1) with full fraction bits of T.
 template <typename T>
 T unit_value() {

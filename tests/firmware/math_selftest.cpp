@@ -15,11 +15,8 @@ namespace {
 
 using namespace qorient;
 
-std::uint32_t g_lcg = 12345u;
-std::uint32_t next_u32() {
-  g_lcg = g_lcg * 1664525u + 1013904223u;
-  return g_lcg;
-}
+fwtest::lcg g_inputs{12345u};
+std::uint32_t next_u32() { return g_inputs.next(); }
 
 template <typename T>
 T next_fixed() {
