@@ -9,6 +9,8 @@ namespace {
 using namespace qorient;
 using namespace qtest;
 
+__extension__ typedef __int128 i128;  // exact references for the fixed products (GCC, Clang)
+
 template <typename T>
 class QuatTest : public ::testing::Test {};
 TYPED_TEST_SUITE(QuatTest, Scalars, ScalarNames);
@@ -59,6 +61,76 @@ TYPED_TEST(QuatTest, ProductMatchesLongDoubleReference) {
     for (const qld& b : sp) check(from_ld<T>(a), from_ld<T>(b));
   for (int n = 0; n < kRandom; ++n) check(random_quat<T>(r), random_quat<T>(r));
   EXPECT_LE(worst, product_tol<T>()) << "worst " << double(worst / unit<T>()) << " units";
+}
+
+// Fixed only: every raw input, unit or not, up to lowest() and max(): the product is the exact sum of each
+// component's four products rounded once (ties away from zero) and saturated. Covers both code paths of the fixed
+// product (plain sums when the right operand's |b|_1 is small, sum_products otherwise) and their boundary.
+TYPED_TEST(QuatTest, FixedProductIsExactSumRoundedOnceOverTheWholeRange) {
+  using T = TypeParam;
+  if constexpr (scalar_traits<T>::is_fixed) {
+    using S = typename T::storage_type;
+    constexpr unsigned F = T::frac_bits;
+    auto exact = [](i128 s) -> S {
+      const i128 half = i128(1) << (F - 1), one = i128(1) << F;
+      const i128 q = s >= 0 ? (s + half) / one : -((-s + half) / one);
+      if (q > std::numeric_limits<S>::max()) return std::numeric_limits<S>::max();
+      if (q < std::numeric_limits<S>::lowest()) return std::numeric_limits<S>::lowest();
+      return static_cast<S>(q);
+    };
+    auto check = [&](quat<T> a, quat<T> b) {
+      auto p = [](T u, T v) { return i128(u.raw()) * i128(v.raw()); };
+      const S w = exact(p(a.w, b.w) - p(a.x, b.x) - p(a.y, b.y) - p(a.z, b.z));
+      const S x = exact(p(a.w, b.x) + p(a.x, b.w) + p(a.y, b.z) - p(a.z, b.y));
+      const S y = exact(p(a.w, b.y) - p(a.x, b.z) + p(a.y, b.w) + p(a.z, b.x));
+      const S z = exact(p(a.w, b.z) + p(a.x, b.y) - p(a.y, b.x) + p(a.z, b.w));
+      const quat<T> c = a * b;
+      ASSERT_EQ(c.w.raw(), w);
+      ASSERT_EQ(c.x.raw(), x);
+      ASSERT_EQ(c.y.raw(), y);
+      ASSERT_EQ(c.z.raw(), z);
+    };
+    const S lo = std::numeric_limits<S>::lowest(), hi = std::numeric_limits<S>::max();
+    const S edge[] = {lo, S(lo + 1), S(-1), S(0), S(1), S(hi - 1), hi, S(hi / 2), S(hi / 2 + 1), S(lo / 2)};
+    std::mt19937_64 g(21);
+    auto any = [&] { return static_cast<S>(static_cast<std::make_unsigned_t<S>>(g())); };
+    auto pick = [&] { return g() % 3 == 0 ? edge[g() % 10] : any(); };
+    auto q = [&](auto f) { return quat<T>{T::from_raw(f()), T::from_raw(f()), T::from_raw(f()), T::from_raw(f())}; };
+    // |b|_1 on both sides of 4.0 (2^n raw for n-bit storage): random magnitudes scaled to a random L1 norm.
+    auto near_l1 = [&](double l1) {
+      const double u[4] = {double(g() % 1000) + 1, double(g() % 1000) + 1, double(g() % 1000) + 1,
+                           double(g() % 1000) + 1};
+      const double sum = u[0] + u[1] + u[2] + u[3], full = std::ldexp(1.0, 8 * int(sizeof(S)));
+      S r[4];
+      for (int i = 0; i < 4; ++i) {
+        const double v = std::fmin(u[i] / sum * l1 * full, double(hi));
+        r[i] = static_cast<S>(g() % 2 ? v : -v);
+      }
+      return quat<T>{T::from_raw(r[0]), T::from_raw(r[1]), T::from_raw(r[2]), T::from_raw(r[3])};
+    };
+    for (int n = 0; n < 200000; ++n) {
+      check(q(pick), q(pick));
+      check(q(pick), near_l1(0.999 + 0.002 * double(g() % 1000) / 1000.0));
+    }
+    // Exact ties (+-0.5 LSB and +-1.5 LSB) round away from zero in every component.
+    const S t1 = S(S(1) << (F / 2)), t2 = S(S(1) << (F - 1 - F / 2)), z0 = 0;
+    for (S sa : {S(1), S(-1), S(3), S(-3)})
+      for (S sb : {S(1), S(-1)}) {
+        const T a = T::from_raw(S(sa * t1)), b = T::from_raw(S(sb * t2)), o = T::from_raw(z0);
+        check(quat<T>{a, o, o, o}, quat<T>{b, o, o, o});
+        check(quat<T>{o, a, o, o}, quat<T>{o, b, o, o});
+        check(quat<T>{o, a, o, o}, quat<T>{o, o, b, o});
+        check(quat<T>{o, o, a, o}, quat<T>{o, b, o, o});
+        check(quat<T>{a, o, o, o}, quat<T>{o, o, o, b});
+      }
+    for (S a : edge)
+      for (S b : edge) {
+        check(quat<T>{T::from_raw(a), T::from_raw(a), T::from_raw(a), T::from_raw(a)},
+              quat<T>{T::from_raw(b), T::from_raw(b), T::from_raw(b), T::from_raw(b)});
+        check(quat<T>{T::from_raw(a), T::from_raw(b), T::from_raw(a), T::from_raw(b)},
+              quat<T>{T::from_raw(b), T::from_raw(a), T::from_raw(S(-b)), T::from_raw(a)});
+      }
+  }
 }
 
 TYPED_TEST(QuatTest, RuntimeProductEqualsConstantEvaluatedProduct) {

@@ -28,6 +28,15 @@
 namespace qorient {
 
 template <typename T>
+struct quat;
+namespace detail {
+// The fixed Hamilton product through sum_products (its per-product overflow checks): the rare inputs the fast path
+// of quat_mul_raw_fast declines. Out of line so that the fast path stays small enough to inline.
+template <typename T>
+constexpr quat<T> quat_mul_exact(const quat<T>& a, const quat<T>& b) noexcept;
+}  // namespace detail
+
+template <typename T>
 struct quat {
   T w, x, y, z;
 
@@ -44,10 +53,14 @@ struct quat {
   // run time). Worst error for unit inputs: float 1.1e-7, double 2.1e-16, fixed 0.5 LSB (measured).
   friend constexpr quat operator*(quat a, quat b) noexcept {
     if constexpr (detail::fixed_v<T>) {
-      return {detail::sp4(a.w, b.w, -a.x, b.x, -a.y, b.y, -a.z, b.z),
-              detail::sp4(a.w, b.x, a.x, b.w, a.y, b.z, -a.z, b.y),
-              detail::sp4(a.w, b.y, -a.x, b.z, a.y, b.w, a.z, b.x),
-              detail::sp4(a.w, b.z, a.x, b.y, -a.y, b.x, a.z, b.w)};
+      using S = typename detail::fixed_info<T>::storage;
+      if constexpr (sizeof(S) == 2 || sizeof(S) == 4) {
+        detail::quat_raw<S> r{};
+        if (detail::quat_mul_raw_fast<S, detail::fixed_info<T>::frac>({a.w.raw(), a.x.raw(), a.y.raw(), a.z.raw()},
+                                                                      {b.w.raw(), b.x.raw(), b.y.raw(), b.z.raw()}, &r))
+          return {T::from_raw(r.w), T::from_raw(r.x), T::from_raw(r.y), T::from_raw(r.z)};
+      }
+      return detail::quat_mul_exact(a, b);
     } else {
 #if defined(QORIENT_DETAIL_VECTOR_EXT)
       if constexpr (std::is_same<T, float>::value) {
@@ -71,6 +84,30 @@ struct quat {
 
   static_assert(detail::check_unit_range<T>(), "quat<T> needs 1.0 in T");
 };
+
+namespace detail {
+template <typename T>
+[[gnu::noinline]] constexpr quat<T> quat_mul_exact(const quat<T>& a, const quat<T>& b) noexcept {
+  // Signed products, so that no operand is negated (-lowest() does not fit the format).
+  using S = typename fixed_info<T>::storage;
+  constexpr unsigned F = fixed_info<T>::frac;
+  auto sum4 = [](i64 p0, i64 p1, i64 p2, i64 p3) constexpr noexcept -> T {
+    if constexpr (sizeof(S) <= 2) {
+      return T::from_raw(saturate<S>(round_shift_fast(p0 + p1 + p2 + p3, F)));  // |p| <= 2^30: exact
+    } else {
+      // |p| <= 2^62: accumulated modulo 2^64 with the top bits, as sum_products.
+      const std::int32_t top = static_cast<std::int32_t>(floor_shift(p0, 56) + floor_shift(p1, 56) +
+                                                         floor_shift(p2, 56) + floor_shift(p3, 56));
+      return narrow_wide_sum<T, F>(u64(p0) + u64(p1) + u64(p2) + u64(p3), top, 4);
+    }
+  };
+  auto p = [](T u, T v) constexpr noexcept { return i64(u.raw()) * i64(v.raw()); };
+  return {sum4(p(a.w, b.w), -p(a.x, b.x), -p(a.y, b.y), -p(a.z, b.z)),
+          sum4(p(a.w, b.x), p(a.x, b.w), p(a.y, b.z), -p(a.z, b.y)),
+          sum4(p(a.w, b.y), -p(a.x, b.z), p(a.y, b.w), p(a.z, b.x)),
+          sum4(p(a.w, b.z), p(a.x, b.y), -p(a.y, b.x), p(a.z, b.w))};
+}
+}  // namespace detail
 
 using quatf = quat<float>;
 using quatd = quat<double>;

@@ -59,6 +59,51 @@ constexpr T sp4(T a0, T b0, T a1, T b1, T a2, T b2, T a3, T b3) noexcept {
   }
 }
 
+// The four raw sums of the fixed Hamilton product a * b, each the exact sum of its four products rounded once
+// (ties away from zero) and saturated — the same bits as sum_products, computed without its per-product overflow
+// bookkeeping when the right operand is small enough for the plain sums to be exact: with |a_i| <= 2^(n-1) (n the
+// storage bits) the sums are bounded by 2^(n-1) * sum |b_i|, so sum |b_i| < 2^n - 1 keeps them inside the n-bit
+// (16-bit storage: 32-bit sums) or 2n-bit (32-bit storage: 64-bit sums) range with room for the rounding half.
+// That holds for every b with sum |b_i| < 4 in q2_x formats: all unit quaternions. Returns false otherwise (the
+// caller then takes sum_products).
+template <typename S>
+struct quat_raw {
+  S w, x, y, z;
+};
+template <typename S, unsigned F>
+constexpr bool quat_mul_raw_fast(quat_raw<S> a, quat_raw<S> b, quat_raw<S>* out) noexcept {
+  static_assert(std::is_signed<S>::value && (sizeof(S) == 2 || sizeof(S) == 4) && F >= 1 && F < 8 * sizeof(S),
+                "16- or 32-bit storage");
+  using W = std::conditional_t<sizeof(S) == 2, std::int32_t, std::int64_t>;
+  using U = std::uint32_t;
+  // |v| rounded down to even, halved (32-bit: keeps the sum of four in 32 bits), from v ^ (v >> sign) (|v| or
+  // |v| - 1) without a branch or a negative shift.
+  auto half_abs = [](S v) constexpr noexcept -> U {
+    const U u = static_cast<U>(static_cast<std::uint32_t>(v));
+    const U m = U(0) - U(v < 0);  // all ones when negative
+    return (u ^ m) >> (sizeof(S) == 4 ? 1 : 0);
+  };
+  // sum |b_i| <= 2 * (sum of halves) + 8 (32-bit; + 4 for 16-bit); the bound below keeps it <= 2^n - 2.
+  constexpr U limit = sizeof(S) == 4 ? (U(1) << 31) - 5 : (U(1) << 16) - 6;
+  const U l1 = half_abs(b.w) + half_abs(b.x) + half_abs(b.y) + half_abs(b.z);
+  if (__builtin_expect(l1 > limit, 0)) return false;
+  using UW = std::make_unsigned_t<W>;
+  constexpr unsigned n = 8 * sizeof(S);
+  // round(s / 2^F), ties away from zero, saturated: with u = s - [s < 0] + 2^(F-1) + 2^(F+n-1) (mod 2^(2n)), the
+  // rounded value fits S exactly when u < 2^(F+n), and is then (u >> F) - 2^(n-1).
+  auto narrow = [](W s) constexpr noexcept -> S {
+    const UW u = static_cast<UW>(s) - UW(s < 0) + ((UW(1) << (F - 1)) | (UW(1) << (F + n - 1)));
+    if ((u >> (F + n)) != 0) return s < 0 ? std::numeric_limits<S>::lowest() : std::numeric_limits<S>::max();
+    return static_cast<S>(static_cast<W>(u >> F) - (W(1) << (n - 1)));
+  };
+  const W aw = a.w, ax = a.x, ay = a.y, az = a.z;
+  out->w = narrow(aw * b.w - (ax * b.x + ay * b.y + az * b.z));
+  out->x = narrow((aw * b.x + ax * b.w + ay * b.z) - az * b.y);
+  out->y = narrow((aw * b.y + ay * b.w + az * b.x) - ax * b.z);
+  out->z = narrow((aw * b.z + ax * b.y + az * b.w) - ay * b.x);
+  return true;
+}
+
 // Sum of the squares of N raw values, exact; false when it does not fit 64 bits (the root is then >= 2^32, beyond
 // every 32-bit storage).
 template <unsigned N>

@@ -430,6 +430,16 @@ constexpr void accumulate_wide(u64& acc, std::int32_t& top, fixed<S, I, F> a, fi
 constexpr i64 round_shift_fast(i64 s, unsigned n) noexcept {
   return floor_shift(s + ((i64(1) << n) >> 1) - i64(s < 0), n);
 }
+// A sum of `pairs` signed 64-bit products accumulated as accumulate_wide does (acc modulo 2^64, top the sum of
+// each product's p >> 56), rounded to F fraction bits and saturated.
+template <typename T, unsigned F>
+constexpr T narrow_wide_sum(u64 acc, std::int32_t top, int pairs) noexcept {
+  using S = typename T::storage_type;
+  // The exact sum lies in [top * 2^56, (top + pairs) * 2^56): inside (-2^63 + 2^56, 2^63 - 2^56) when
+  // -127 <= top <= 127 - pairs, so the wrapped sum is exact and adding the rounding half cannot overflow.
+  if (top < -127 || top > 127 - pairs) return top < 0 ? T::lowest_value() : T::max_value();
+  return T::from_raw(saturate<S>(round_shift_fast(to_signed(acc), F)));
+}
 }  // namespace detail
 
 // sum_products(a0, b0, a1, b1, ...) = a0*b0 + a1*b1 + ... (up to 8 pairs): the exact sum of the products rounded
@@ -449,10 +459,7 @@ constexpr fixed<S, I, F> sum_products(fixed<S, I, F> a, fixed<S, I, F> b, Rest..
     detail::u64 acc = 0;
     std::int32_t top = 0;
     detail::accumulate_wide<S, I, F>(acc, top, a, b, rest...);
-    // The exact sum lies in [top * 2^56, (top + pairs) * 2^56): inside (-2^63 + 2^56, 2^63 - 2^56) when
-    // -127 <= top <= 127 - pairs, so the wrapped sum is exact and adding the rounding half cannot overflow.
-    if (top < -127 || top > 127 - pairs) return top < 0 ? T::lowest_value() : T::max_value();
-    return T::from_raw(detail::saturate<S>(detail::round_shift_fast(detail::to_signed(acc), F)));
+    return detail::narrow_wide_sum<T, F>(acc, top, pairs);
   }
 }
 
