@@ -2,10 +2,10 @@
 #pragma once
 #include <cstdint>
 namespace qorient_golden_groups {
-constexpr std::uint64_t quat_q2_30 = 0x8cb4bf0f063d6892ull;
+constexpr std::uint64_t quat_q2_30 = 0x80f1de239c35b22bull;
 constexpr std::uint64_t quat_q2_14 = 0x9c5ceea4210a087aull;
 constexpr std::uint64_t quat_q16_16 = 0x1e0fb1c60b6b8ce1ull;
-constexpr std::uint64_t euler_q2_30 = 0x6186499f356afd18ull;
+constexpr std::uint64_t euler_q2_30 = 0x368678a7a98c574cull;
 constexpr std::uint64_t euler_q2_14 = 0xc9cb87bbcb776741ull;
 constexpr std::uint64_t euler_q16_16 = 0x1f6214c180c2575bull;
 constexpr std::uint64_t matrix_q16_16 = 0x81eec0ae0fca4e1aull;

@@ -187,46 +187,10 @@ constexpr i64 to_i64(C v) noexcept {
   }
 }
 
-constexpr unsigned clz64(u64 v) noexcept {  // v != 0
-#if defined(__GNUC__) || defined(__clang__)
-  return static_cast<unsigned>(__builtin_clzll(v));  // lzcnt/bsr on x86, clz on ARMv7-M, libgcc __clzdi2 on v6-M
-#else
-  return leading_zeros(v);
-#endif
-}
-
 // round(x / 2^n) with ties toward +infinity (|x| + 2^(n-1) < 2^63 for every use here): floor((x + 2^(n-1)) / 2^n) by
 // floor_shift, which never shifts a negative value (no implementation-defined behaviour) and compiles to one
 // arithmetic shift. The kernel's one rounding rule.
 constexpr i64 rsh(i64 x, unsigned n) noexcept { return floor_shift<i64>(x + ((i64(1) << n) >> 1), n); }
-
-// 1/sqrt seeds: round(2^16 / sqrt((i + 128.5) / 128)) for i = 0..383, i.e. for V = m / 2^60 in [1, 4) by its top
-// 9 bits. Relative error <= 2^-9.
-struct rsqrt_seed_table {
-  std::uint16_t v[384];
-  constexpr rsqrt_seed_table() noexcept : v() {
-    for (unsigned i = 0; i < 384; ++i) {
-      v[i] = static_cast<std::uint16_t>(isqrt_round((u64(1) << 40) / (2 * (i + 128) + 1)));
-    }
-  }
-};
-inline constexpr rsqrt_seed_table k_rsqrt_seed{};
-
-// 1/sqrt(m / 2^60) in Q31 for m in [2^60, 2^62): table seed, one Newton step (2^-17), one more Newton step in
-// 64-bit (2^-34). The last correction is floored rather than rounded: the truncations before it bias the result
-// up by ~0.4 LSB, which the floor offsets (measured over 4 million random m: within 1.2 LSB of Q31, mean -0.14;
-// rounded: 1.7, mean +0.36). Relative error < 2^-30. Multiplications only.
-constexpr u64 rsqrt_core(u64 m) noexcept {
-  const u64 y0 = k_rsqrt_seed.v[(m >> 53) - 128];  // Q16
-  const u64 m30 = m >> 30;                         // Q30, < 2^32
-  const u64 p = m30 * (y0 * y0);                   // V y0^2, Q62 (~2^62)
-  const u64 t = (u64(3) << 62) - p;                // 3 - V y0^2, Q62 (~2^63)
-  const u64 y1 = (y0 * (t >> 31)) >> 17;           // y0 (3 - V y0^2) / 2, Q31
-  const u64 p2 = m30 * ((y1 * y1) >> 30);          // V y1^2, Q62
-  const i64 err = static_cast<i64>(u64(1) << 62) - static_cast<i64>(p2);  // |err| < 2^47
-  const i64 corr = floor_shift<i64>(static_cast<i64>(y1) * rsh(err, 16), 47);  // y1 err / 2, Q31
-  return static_cast<u64>(static_cast<i64>(y1) + corr);
-}
 
 // 1/sqrt(v) for v > 0 as Y * 2^(k - 61), Y in Q31 from rsqrt_core and k returned.
 struct rsq {
@@ -290,7 +254,7 @@ struct raw3 {  // a unit vector in Q30
 // (x, y, z) / |(x, y, z)| in Q30 (normalize_raw); false for the zero vector.
 constexpr bool unit_raw3(i64 x, i64 y, i64 z, raw3* out) noexcept {
   const i64 v[3] = {x, y, z};
-  return normalize_raw(v, 30, [out](unsigned i, i64 r) constexpr noexcept {
+  return normalize_raw<30>(v, [out](unsigned i, i64 r) constexpr noexcept {
     if (i == 0) {
       out->x = r;
     } else if (i == 1) {

@@ -162,9 +162,9 @@ template <typename T>
 constexpr result<quat<T>> normalize(quat<T> q) noexcept {
   if constexpr (detail::fixed_v<T>) {
     using S = decltype(q.w.raw());
-    const std::int64_t r[4] = {q.w.raw(), q.x.raw(), q.y.raw(), q.z.raw()};
+    const S r[4] = {q.w.raw(), q.x.raw(), q.y.raw(), q.z.raw()};
     quat<T> out = quat<T>::identity();
-    const bool ok = detail::normalize_raw(r, T::frac_bits, [&out](unsigned i, std::int64_t raw) constexpr noexcept {
+    const bool ok = detail::normalize_raw<T::frac_bits>(r, [&out](unsigned i, std::int64_t raw) constexpr noexcept {
       const T t = T::from_raw(detail::saturate<S>(raw));
       if (i == 0) out.w = t;
       else if (i == 1) out.x = t;

@@ -83,9 +83,9 @@ template <typename T>
 constexpr result<vec3<T>> normalize(vec3<T> v) noexcept {
   if constexpr (detail::fixed_v<T>) {
     using S = decltype(v.x.raw());
-    const std::int64_t r[3] = {v.x.raw(), v.y.raw(), v.z.raw()};
+    const S r[3] = {v.x.raw(), v.y.raw(), v.z.raw()};
     vec3<T> out = vec3<T>::zero();
-    const bool ok = detail::normalize_raw(r, T::frac_bits, [&out](unsigned i, std::int64_t raw) constexpr noexcept {
+    const bool ok = detail::normalize_raw<T::frac_bits>(r, [&out](unsigned i, std::int64_t raw) constexpr noexcept {
       const T t = T::from_raw(detail::saturate<S>(raw));
       if (i == 0) out.x = t;
       else if (i == 1) out.y = t;

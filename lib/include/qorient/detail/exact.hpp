@@ -12,6 +12,15 @@
 #include <qorient/math.hpp>
 #include <qorient/scalar.hpp>
 
+// Forced inlining where the call would cost more than the body's constant folding saves (GCC and Clang).
+#if defined(__GNUC__) || defined(__clang__)
+#define QORIENT_DETAIL_INLINE __attribute__((always_inline)) inline
+#define QORIENT_DETAIL_UNROLL _Pragma("GCC unroll 4")
+#else
+#define QORIENT_DETAIL_INLINE inline
+#define QORIENT_DETAIL_UNROLL
+#endif
+
 namespace qorient {
 namespace detail {
 
@@ -136,33 +145,133 @@ constexpr T hypot_n(T a, Ts... rest) noexcept {
   }
 }
 
-// Scale N raw fixed values (fraction bits frac <= 31) to unit length: r[i] * 2^frac / |r|, rounded.
-// Error <= 0.75 LSB (final rounding 0.5 + the 32-bit divisor 0.25). emit(i, raw) receives each result. Returns
-// false (emit not called) when all are
-// zero. The raws are first shifted so that the largest has 31 bits (exact for |r| < 2^31, i.e. every 32-bit raw
-// but lowest()), then |r| is taken to 34 bits (integer root plus one Newton correction) and each component is
-// one 64-bit division.
-template <unsigned N, typename Emit>
-constexpr bool normalize_raw(const std::int64_t (&r)[N], unsigned frac, Emit emit) noexcept {
-  u64 m = 0;
-  for (unsigned i = 0; i < N; ++i) m = uabs(r[i]) > m ? uabs(r[i]) : m;
+// a * b, 32x32 -> 64 bits. ARMv6-M (Cortex-M0/M0+) has only a 32x32 -> 32 MULS: four 16x16 products inline,
+// about 20 instructions instead of a libgcc __aeabi_lmul call; one UMULL (or x86 MUL) elsewhere.
+constexpr u64 umul32(std::uint32_t a, std::uint32_t b) noexcept {
+#if defined(__ARM_ARCH_6M__)
+  const std::uint32_t al = a & 0xffffu, ah = a >> 16, bl = b & 0xffffu, bh = b >> 16;
+  const std::uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
+  const std::uint32_t mid = lh + hl;                                  // may wrap: the carry is 2^32
+  const std::uint32_t carry = mid < lh ? 0x10000u : 0u;               // 2^32 * 2^16 in the high word
+  const std::uint32_t lo = ll + (mid << 16);
+  const std::uint32_t hi = hh + (mid >> 16) + carry + (lo < ll ? 1u : 0u);
+  return (u64(hi) << 32) | lo;
+#else
+  return u64(a) * b;
+#endif
+}
+
+constexpr unsigned clz32(std::uint32_t v) noexcept {  // v != 0
+#if defined(__GNUC__) || defined(__clang__)
+  return static_cast<unsigned>(__builtin_clz(v));
+#else
+  return leading_zeros(v) - 32;
+#endif
+}
+constexpr unsigned clz64(u64 v) noexcept {  // v != 0
+#if defined(__GNUC__) || defined(__clang__)
+  return static_cast<unsigned>(__builtin_clzll(v));  // lzcnt/bsr on x86, clz on ARMv7-M, libgcc __clzdi2 on v6-M
+#else
+  return leading_zeros(v);
+#endif
+}
+
+// 1/sqrt seeds: round(2^16 / sqrt((i + 128.5) / 128)) for i = 0..383, i.e. for V = m / 2^60 in [1, 4) by its top
+// 9 bits. Relative error <= 2^-9.
+struct rsqrt_seed_table {
+  std::uint16_t v[384];
+  constexpr rsqrt_seed_table() noexcept : v() {
+    for (unsigned i = 0; i < 384; ++i) {
+      v[i] = static_cast<std::uint16_t>(isqrt_round((u64(1) << 40) / (2 * (i + 128) + 1)));
+    }
+  }
+};
+inline constexpr rsqrt_seed_table k_rsqrt_seed{};
+
+// 1/sqrt(m / 2^60) in Q31 for m in [2^60, 2^62): table seed, one Newton step (2^-17), one more Newton step in
+// 64-bit (2^-34). The last correction is floored rather than rounded: the truncations before it bias the result
+// up by ~0.4 LSB, which the floor offsets (measured over 4 million random m: within 1.2 LSB of Q31, mean -0.14;
+// rounded: 1.7, mean +0.36). Relative error < 2^-30. Multiplications only.
+constexpr u64 rsqrt_core(u64 m) noexcept {
+  const u64 y0 = k_rsqrt_seed.v[(m >> 53) - 128];  // Q16
+  const u64 m30 = m >> 30;                         // Q30, < 2^32
+  const u64 p = m30 * (y0 * y0);                   // V y0^2, Q62 (~2^62)
+  const u64 t = (u64(3) << 62) - p;                // 3 - V y0^2, Q62 (~2^63)
+  const u64 y1 = (y0 * (t >> 31)) >> 17;           // y0 (3 - V y0^2) / 2, Q31
+  const u64 p2 = m30 * ((y1 * y1) >> 30);          // V y1^2, Q62
+  const i64 err = static_cast<i64>(u64(1) << 62) - static_cast<i64>(p2);  // |err| < 2^47
+  const i64 corr = floor_shift<i64>(static_cast<i64>(y1) * floor_shift<i64>(err + (i64(1) << 15), 16), 47);  // y1 err / 2, Q31
+  return static_cast<u64>(static_cast<i64>(y1) + corr);
+}
+
+// 2^63 / sqrt(s) for s in [2^62, 2^64), in [2^31, 2^32) (2^32 - 1 at s = 2^62): rsqrt_core's table seed
+// (2^-9) and first Newton step (2^-17) in 32x32->64 products, then one correction R (1 + e/2 + 3e^2/8) (the
+// series of (1 - e)^-1/2), e = 1 - s R^2 / 2^126 from the top half of the 128-bit product. Within 0.5 + 2^-10 of
+// the exact value: rounding 0.5, the third-order term < 2^-16, the truncations < 2^-12.
+QORIENT_DETAIL_INLINE constexpr std::uint32_t rsqrt_q63(u64 s) noexcept {
+  using u32 = std::uint32_t;
+  constexpr u64 lo32 = 0xffffffffu;
+  const u32 y0 = k_rsqrt_seed.v[(s >> 55) - 128];            // Q16 of 1 / sqrt(V), V = s / 2^62 in [1, 4)
+  const u64 t = (u64(3) << 62) - umul32(u32(s >> 32), y0 * y0);  // (3 - V y0^2) in Q62, < 2^63 (1 + 2^-8)
+  const u64 r0 = umul32(y0, u32(t >> 32)) >> 15;              // y0 (3 - V y0^2) / 2 in Q32: 2^63 / sqrt(s)
+  const u32 r = r0 > lo32 ? u32(lo32) : u32(r0);
+  const u64 p = umul32(r, r);
+  const u32 sh = u32(s >> 32), sl = u32(s), ph = u32(p >> 32), pl = u32(p);
+  const u64 h = umul32(sh, ph) + (umul32(sh, pl) >> 32) + (umul32(sl, ph) >> 32);  // s p / 2^64, low by < 3
+  const i64 d = to_signed((u64(1) << 62) - h);                                      // 2^62 e, |d| < 2^47
+  const std::int32_t dd = static_cast<std::int32_t>(floor_shift<i64>(d, 16));      // |dd| < 2^31
+  // R (e / 2 + 3 e^2 / 8) in units of 2^-46 (e = dd / 2^46), rounded: the e^2 term removes the step's
+  // second-order error (-1.5 eps^2 R, up to 0.22 after a 2^-17 first step).
+  const u32 ad = static_cast<u32>(uabs(static_cast<i64>(dd)));
+  const u64 e2 = umul32(3 * u32(umul32(ad, ad) >> 32), r >> 1) >> 16;
+  const i64 lin = dd < 0 ? -static_cast<i64>(umul32(r >> 1, ad)) : static_cast<i64>(umul32(r >> 1, ad));
+  const i64 c = floor_shift<i64>(lin + static_cast<i64>(e2) + (i64(1) << 45), 46);
+  const i64 out = static_cast<i64>(r) + c;
+  return out > static_cast<i64>(lo32) ? u32(lo32) : out < (i64(1) << 31) ? u32(1) << 31 : static_cast<u32>(out);
+}
+
+// Scale N (1 to 4) raw fixed values (Frac fraction bits, <= 31) to unit length: r[i] * 2^Frac / |r|, rounded.
+// emit(i, raw) receives each result; returns false (emit not called) when all are zero. The magnitudes are shifted
+// so that the largest has 31 bits (exact for |r| < 2^31, i.e. every 32-bit raw but lowest(), floored beyond), and
+// one bit more when their norm is below 2^31, so that s, the sum of squares, is in [2^62, 2^64); R = 2^63 / sqrt(s)
+// comes from rsqrt_q63 (within 0.56) and each result is one 32x32->64 product a R / 2^(63 - Frac), rounded.
+// Error <= 0.78 LSB (rounding 0.5, R <= 0.28: a R / 2^33 with a < 2^32); measured: docs/accuracy.md.
+// Multiplications only, no division.
+template <unsigned Frac, typename R, unsigned N, typename Emit>
+QORIENT_DETAIL_INLINE constexpr bool normalize_raw(const R (&r)[N], Emit emit) noexcept {
+  static_assert(N >= 1 && N <= 4 && Frac >= 1 && Frac <= 31, "qorient::detail::normalize_raw: 1 to 4 values");
+  static_assert(std::is_signed<R>::value && sizeof(R) <= 8, "signed raws of up to 64 bits");
+  using u32 = std::uint32_t;
+  using UR = std::conditional_t<(sizeof(R) <= 4), u32, u64>;  // |r| (exact for lowest())
+  auto mag = [&r](unsigned i) constexpr noexcept -> UR { return static_cast<UR>(uabs(static_cast<i64>(r[i]))); };
+  UR m = 0;
+  QORIENT_DETAIL_UNROLL
+  for (unsigned i = 0; i < N; ++i) m = mag(i) > m ? mag(i) : m;
   if (m == 0) return false;
-  const int shift = 31 - (64 - static_cast<int>(leading_zeros(m)));
-  // r[i] scaled by 2^shift (rounded when shift < 0): the largest then has 31 bits. No arrays (no memset/memcpy
-  // calls in freestanding builds): the scaled values are recomputed in the second loop.
-  auto scaled = [shift](std::int64_t v) constexpr noexcept -> u64 {
-    const u64 a = uabs(v);
-    return shift >= 0 ? a << static_cast<unsigned>(shift)
-                      : (a + (u64(1) << static_cast<unsigned>(-shift - 1))) >> static_cast<unsigned>(-shift);
-  };
+  u32 a[N] = {};  // the magnitudes, scaled
+  if (m < (UR(1) << 31)) {
+    const unsigned sh = clz32(static_cast<u32>(m)) - 1;  // the largest in [2^30, 2^31)
+    QORIENT_DETAIL_UNROLL
+    for (unsigned i = 0; i < N; ++i) a[i] = static_cast<u32>(mag(i)) << sh;
+  } else {
+    const unsigned sh = 64 - clz64(m) - 31;  // floored
+    QORIENT_DETAIL_UNROLL
+    for (unsigned i = 0; i < N; ++i) a[i] = static_cast<u32>(mag(i) >> sh);
+  }
   u64 s = 0;
-  for (unsigned i = 0; i < N; ++i) s += scaled(r[i]) * scaled(r[i]);  // each < 2^62, N <= 4: s < 2^64
-  u64 rem = 0;
-  const u64 root = isqrt_floor(s, &rem);               // in [2^30, 2^32)
-  const u64 d = 4 * root + (2 * rem + root / 2) / root;  // 4 sqrt(s) to +-1 (rem <= 2 root), in [2^32, 2^34)
+  QORIENT_DETAIL_UNROLL
+  for (unsigned i = 0; i < N; ++i) s += umul32(a[i], a[i]);  // each < 2^62: s < 2^64
+  if (s < (u64(1) << 62)) {  // norm below 2^31: one bit more (< 2^32)
+    s <<= 2;
+    QORIENT_DETAIL_UNROLL
+    for (unsigned i = 0; i < N; ++i) a[i] <<= 1;
+  }
+  const u32 rr = rsqrt_q63(s);
+  constexpr unsigned out = 63 - Frac;
+  QORIENT_DETAIL_UNROLL
   for (unsigned i = 0; i < N; ++i) {
-    const u64 q = ((scaled(r[i]) << (frac + 2)) + d / 2) / d;  // scaled < 2^31, frac <= 31: fits
-    emit(i, r[i] < 0 ? -static_cast<std::int64_t>(q) : static_cast<std::int64_t>(q));
+    const u64 q = (umul32(a[i], rr) + (u64(1) << (out - 1))) >> out;  // a R <= 2^63 (1 + 2^-31)
+    emit(i, r[i] < 0 ? -static_cast<i64>(q) : static_cast<i64>(q));
   }
   return true;
 }
