@@ -480,33 +480,62 @@ constexpr round_ball make_round_ball(i64 r, arcball_projection proj) noexcept { 
 // The ball point of the pointer offset (dx, dy) (view y up) in Q30: for a round ball and |dx|, |dy| < 2^30 from
 // the exact integers (the region test d^2 < lim; inside x, y = to_q30 and z = sqrt(r^2 - d^2) / r, exact near the
 // rim; outside project_round_outside), else project_fixed. Every projection of a round ball goes through here
-// (begin, drag, arcball_rotation), so all paths see the same ball points. Error against the exact unit vector
+// (drag; begin, the general drag and arcball_rotation through project_fixed_any, the same code), so all paths see
+// the same ball points. Error against the exact unit vector
+// (measured by qorient_accuracy_arcball, r = 300): 1.95 LSB per component (hyperbolic), 2.82 (sphere).
+// The round-ball region of project_fixed_round: |dx|, |dy| < 2^30, d2 = dx^2 + dy^2, ball.lim != 0.
+QORIENT_DETAIL_ARC_HOT constexpr raw3 project_round_region(i64 dx, i64 dy, u64 ux, u64 uy, u64 d2, const axis& ax,
+                                                           const round_ball& ball, arcball_projection proj) noexcept {
+  if (d2 < ball.lim) {  // so ux, uy <= r < 2^31: the reciprocal multiply of to_q30
+    const i64 qx = static_cast<i64>((ux * ax.m + ax.half) >> ax.sh);
+    const i64 qy = static_cast<i64>((uy * ax.m + ax.half) >> ax.sh);
+    const i64 x = dx < 0 ? -qx : qx, y = dy < 0 ? -qy : qy;
+    const u64 a = ball.r2 - d2;  // < 2^62
+    if (!ball.sphere) {          // a in [r^2 / 2, r^2]: the prepared shift and scale
+      const u64 m = a << ball.zj;
+      const u64 sm = ((m >> 31) * rsqrt_core(m)) >> 30;  // sqrt(a 2^j), < 2^31
+      return {x, y, static_cast<i64>((sm * ball.zm + (u64(1) << 31)) >> 32)};
+    }
+    if (a == 0) return {x, y, 0};
+    const unsigned sh = (clz64(a) - 2) & ~1u;  // a 4^k in [2^60, 2^62), k = sh / 2
+    const u64 m = a << sh;
+    const u64 sm = ((m >> 31) * rsqrt_core(m)) >> 30;  // sqrt(a 4^k), < 2^31
+    const unsigned zs = ax.sh + sh / 2;
+    return {x, y, static_cast<i64>((sm * ax.m + (u64(1) << (zs - 1))) >> zs)};
+  }
+  return project_round_outside(dx, dy, d2, ax.r, proj);
+}
+
+// The ball point of the pointer offset (dx, dy) (view y up) in Q30: for a round ball and |dx|, |dy| < 2^30 from
+// the exact integers (the region test d^2 < lim; inside x, y = to_q30 and z = sqrt(r^2 - d^2) / r, exact near the
+// rim; outside project_round_outside), else project_fixed. Every projection of a round ball goes through here
+// (drag; begin, the general drag and arcball_rotation through project_fixed_any, the same code), so all paths see
+// the same ball points. Error against the exact unit vector
 // (measured by qorient_accuracy_arcball, r = 300): 1.95 LSB per component (hyperbolic), 2.82 (sphere).
 QORIENT_DETAIL_ARC_HOT constexpr raw3 project_fixed_round(i64 dx, i64 dy, const axis& ax, const axis& ay,
                                                           const round_ball& ball, arcball_projection proj) noexcept {
   const u64 ux = uabs(dx), uy = uabs(dy);
   if ((ux | uy) < (u64(1) << 30)) {
     const u64 d2 = ux * ux + uy * uy;  // < 2^61
-    if (d2 < ball.lim) {               // so ux, uy <= r < 2^31: the reciprocal multiply of to_q30
-      const i64 qx = static_cast<i64>((ux * ax.m + ax.half) >> ax.sh);
-      const i64 qy = static_cast<i64>((uy * ax.m + ax.half) >> ax.sh);
-      const i64 x = dx < 0 ? -qx : qx, y = dy < 0 ? -qy : qy;
-      const u64 a = ball.r2 - d2;  // < 2^62
-      if (!ball.sphere) {          // a in [r^2 / 2, r^2]: the prepared shift and scale
-        const u64 m = a << ball.zj;
-        const u64 sm = ((m >> 31) * rsqrt_core(m)) >> 30;  // sqrt(a 2^j), < 2^31
-        return {x, y, static_cast<i64>((sm * ball.zm + (u64(1) << 31)) >> 32)};
-      }
-      if (a == 0) return {x, y, 0};
-      const unsigned sh = (clz64(a) - 2) & ~1u;  // a 4^k in [2^60, 2^62), k = sh / 2
-      const u64 m = a << sh;
-      const u64 sm = ((m >> 31) * rsqrt_core(m)) >> 30;  // sqrt(a 4^k), < 2^31
-      const unsigned zs = ax.sh + sh / 2;
-      return {x, y, static_cast<i64>((sm * ax.m + (u64(1) << (zs - 1))) >> zs)};
-    }
-    if (ball.lim != 0) return project_round_outside(dx, dy, d2, ax.r, proj);
+    if (d2 < ball.lim || ball.lim != 0) return project_round_region(dx, dy, ux, uy, d2, ax, ball, proj);
   }
   return project_fixed(dx, dy, ax, ay, proj);
+}
+// The same for the set-up paths (begin, the general drag), out of line: the round region and the general
+// projection are siblings there, not nested, so that their stack frames do not add up.
+QORIENT_DETAIL_ARC_COLD constexpr raw3 project_round_cold(i64 dx, i64 dy, u64 d2, const axis& ax,
+                                                         const round_ball& ball, arcball_projection proj) noexcept {
+  return project_round_region(dx, dy, uabs(dx), uabs(dy), d2, ax, ball, proj);
+}
+QORIENT_DETAIL_ARC_COLD constexpr raw3 project_fixed_cold(i64 dx, i64 dy, const axis& ax, const axis& ay,
+                                                         arcball_projection proj) noexcept {
+  return project_fixed(dx, dy, ax, ay, proj);
+}
+constexpr raw3 project_fixed_any(i64 dx, i64 dy, const axis& ax, const axis& ay, const round_ball& ball,
+                                 arcball_projection proj) noexcept {
+  const u64 ux = uabs(dx), uy = uabs(dy);
+  if ((ux | uy) < (u64(1) << 30) && ball.lim != 0) return project_round_cold(dx, dy, ux * ux + uy * uy, ax, ball, proj);
+  return project_fixed_cold(dx, dy, ax, ay, proj);
 }
 
 template <typename T>
@@ -788,7 +817,7 @@ class arcball_geometry {
       const detail::arc::i64 dx = to_i64(p.x) - to_i64(vp_.cx);
       const detail::arc::i64 dyd = to_i64(p.y) - to_i64(vp_.cy);
       const detail::arc::i64 dy = yaxis == arcball_y::down ? -dyd : dyd;
-      *out = detail::arc::project_fixed_round(dx, dy, ax_, ay_, ball(proj), proj);
+      *out = detail::arc::project_fixed_any(dx, dy, ax_, ay_, ball(proj), proj);
       return status::ok;
     } else {
       const T dx = detail::arc::delta<T>(p.x, vp_.cx);
@@ -989,19 +1018,7 @@ class arcball {
     detail::arc::point_t<T> a{};
     const status s = geo_.project(p, opt_.y, opt_.projection, &a);
     if (s != status::ok) return s;
-    q_down_ = q_now_;
-    has_axis_ = detail::arc::pick_axis(opt_.constraint, a, q_down_, &axis_);
-    a_ = has_axis_ ? detail::arc::constrain<T>(a, axis_) : a;
-    dragging_ = true;
-    // The factored shoemake composition (0, b) ((0, -a) q_down), for every absolute drag by [a.b, a x b]; fixed:
-    // only for |q_down| <= 3/2, where it cannot overflow (detail::arc::shoemake_pre_fixed), else compose_fixed.
-    pre_ok_ = true;
-    if constexpr (scalar_traits<T>::is_fixed) pre_ok_ = detail::arc::within_three_halves(q_down_);
-    if (pre_ok_) pre_ = detail::arc::shoemake_pre<T>(a_, q_down_);
-    // The fast path: those drags with no constraint, from integer or fixed-point inputs.
-    fast_ = pre_ok_ && opt_.update == arcball_update::absolute && opt_.rule == arcball_rule::shoemake &&
-            opt_.angle_doubling && !has_axis_ && !std::is_floating_point<C>::value;
-    if (fast_) fp_ = geo_.fast(opt_.y, opt_.projection);
+    begin_at(a);
     return status::ok;
   }
 
@@ -1009,6 +1026,7 @@ class arcball {
   // returns the orientation unchanged (status ok), incremental mode starts a chain at p.
   [[nodiscard]] constexpr result<quat<T>> drag(arcball_point<C> p) noexcept {
     if (fast_) return drag_fast(p);
+    if (!dragging_) return drag_idle(p);
     return drag_general(p);
   }
 
@@ -1029,17 +1047,35 @@ class arcball {
 
  private:
   // drag for every option set (out of line, so that it does not weigh on drag_fast's registers).
+  // begin after the projection (out of line: its frame and the projection's are siblings).
+  QORIENT_DETAIL_ARC_COLD constexpr void begin_at(const detail::arc::point_t<T>& a) noexcept {
+    q_down_ = q_now_;
+    has_axis_ = detail::arc::pick_axis(opt_.constraint, a, q_down_, &axis_);
+    a_ = has_axis_ ? detail::arc::constrain<T>(a, axis_) : a;
+    dragging_ = true;
+    // The factored shoemake composition (0, b) ((0, -a) q_down), for every absolute drag by [a.b, a x b]; fixed:
+    // only for |q_down| <= 3/2, where it cannot overflow (detail::arc::shoemake_pre_fixed), else compose_fixed.
+    pre_ok_ = true;
+    if constexpr (scalar_traits<T>::is_fixed) pre_ok_ = detail::arc::within_three_halves(q_down_);
+    if (pre_ok_) pre_ = detail::arc::shoemake_pre<T>(a_, q_down_);
+    // The fast path: those drags with no constraint, from integer or fixed-point inputs.
+    fast_ = pre_ok_ && opt_.update == arcball_update::absolute && opt_.rule == arcball_rule::shoemake &&
+            opt_.angle_doubling && !has_axis_ && !std::is_floating_point<C>::value;
+    if (fast_) fp_ = geo_.fast(opt_.y, opt_.projection);
+  }
+  // (Separate functions so that begin's stack does not add to drag_general's.)
+  QORIENT_DETAIL_ARC_COLD constexpr result<quat<T>> drag_idle(arcball_point<C> p) noexcept {
+    const status s = opt_.update == arcball_update::incremental ? begin(p) : geo_.code();
+    return {q_now_, s};
+  }
   QORIENT_DETAIL_ARC_COLD constexpr result<quat<T>> drag_general(arcball_point<C> p) noexcept {
-    if (!dragging_) {
-      if (opt_.update == arcball_update::incremental) {
-        const status s = begin(p);
-        return {q_now_, s};
-      }
-      return {q_now_, geo_.code()};
-    }
     detail::arc::point_t<T> b{};
     const status s = geo_.project(p, opt_.y, opt_.projection, &b);
     if (s != status::ok) return {q_now_, s};
+    drag_to(b);
+    return {q_now_, status::ok};
+  }
+  QORIENT_DETAIL_ARC_COLD constexpr void drag_to(detail::arc::point_t<T> b) noexcept {
     if (has_axis_) b = detail::arc::constrain<T>(b, axis_);
     if (opt_.update == arcball_update::absolute) {
       if (pre_ok_ && opt_.rule == arcball_rule::shoemake && opt_.angle_doubling) {
@@ -1052,7 +1088,6 @@ class arcball {
       a_ = b;
     }
     if (opt_.canonical) q_now_ = canonical(q_now_);
-    return {q_now_, status::ok};
   }
 
   // drag for the option set begin found: the same results as the general path, fewer branches.

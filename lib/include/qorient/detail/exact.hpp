@@ -161,16 +161,18 @@ constexpr u64 umul32(std::uint32_t a, std::uint32_t b) noexcept {
 #endif
 }
 
-constexpr unsigned clz32(std::uint32_t v) noexcept {  // v != 0
+// Leading zero bits of v != 0: the builtin with GCC and Clang (CLZ on ARMv7-M, LZCNT/BSR on x86, libgcc's
+// table-driven __clzsi2 on ARMv6-M, which is shorter than an inline search), portable code elsewhere.
+constexpr unsigned clz32(std::uint32_t v) noexcept {
 #if defined(__GNUC__) || defined(__clang__)
   return static_cast<unsigned>(__builtin_clz(v));
 #else
   return leading_zeros(v) - 32;
 #endif
 }
-constexpr unsigned clz64(u64 v) noexcept {  // v != 0
+constexpr unsigned clz64(u64 v) noexcept {
 #if defined(__GNUC__) || defined(__clang__)
-  return static_cast<unsigned>(__builtin_clzll(v));  // lzcnt/bsr on x86, clz on ARMv7-M, libgcc __clzdi2 on v6-M
+  return static_cast<unsigned>(__builtin_clzll(v));
 #else
   return leading_zeros(v);
 #endif
