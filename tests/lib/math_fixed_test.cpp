@@ -86,6 +86,37 @@ long double trig_bound() {
   return T::frac_bits >= 31 ? 2.0L : 1.0L;
 }
 
+// The integer square root behind sqrt, rsqrt, hypot and the Euler/slerp kernels (an rsqrt estimate plus exact
+// +-1 steps) against its definition, s^2 <= n < (s + 1)^2, and the digit-by-digit method: every bit length,
+// perfect squares and their neighbours, the ends of the range.
+TEST(MathFixedIsqrt, FloorRootIsExactOverTheWholeRange) {
+  using qorient::detail::u64;
+  auto check = [](u64 n) {
+    u64 rem = 0, rem_b = 0;
+    const u64 s = qorient::detail::isqrt_floor(n, &rem);
+    ASSERT_EQ(s, qorient::detail::isqrt_floor_bitwise(n, &rem_b)) << n;
+    ASSERT_EQ(rem, rem_b) << n;
+    ASSERT_LT(s, u64(1) << 32);
+    ASSERT_LE(s * s, n);
+    ASSERT_EQ(rem, n - s * s);
+    if (s < 0xffffffffu) {
+      ASSERT_GT((s + 1) * (s + 1), n) << n;
+    }
+    ASSERT_EQ(qorient::detail::isqrt_round(n), qorient::detail::isqrt_round_bitwise(n)) << n;
+  };
+  for (u64 n = 0; n < 70000; ++n) check(n);
+  std::mt19937_64 g(7);
+  for (int i = 0; i < 2000000; ++i) check(g() >> (g() % 64));
+  for (u64 r = 1; r != 0 && r < (u64(1) << 32); r += 1 + (r >> 7)) {
+    check(r * r);
+    check(r * r - 1);
+    check(r * r + 1);
+  }
+  for (u64 n : {~u64(0), ~u64(0) - 1, u64(0xfffffffe00000001ull), u64(0xfffffffe00000000ull), u64(1) << 62,
+                (u64(1) << 62) - 1, u64(1) << 63, (u64(1) << 63) - 1})
+    check(n);
+}
+
 TYPED_TEST(MathFixedTest, SqrtIsCorrectlyRounded) {
   using T = TypeParam;
   long double worst = 0;
