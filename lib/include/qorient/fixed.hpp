@@ -47,6 +47,26 @@ constexpr std::int64_t to_signed(std::uint64_t u) noexcept {
   return u < (std::uint64_t(1) << 63) ? static_cast<std::int64_t>(u) : -static_cast<std::int64_t>(~u) - 1;
 }
 
+// a * b, 32x32 -> 64 bits. ARMv6-M (Cortex-M0/M0+) has only a 32x32 -> 32 MULS: four 16x16 products inline,
+// about 20 instructions instead of a libgcc __aeabi_lmul call; one UMULL (or x86 MUL) elsewhere.
+constexpr std::uint64_t umul32(std::uint32_t a, std::uint32_t b) noexcept {
+#if defined(__ARM_ARCH_6M__)
+  const std::uint32_t al = a & 0xffffu, ah = a >> 16, bl = b & 0xffffu, bh = b >> 16;
+  const std::uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
+  const std::uint32_t mid = lh + hl;                                  // may wrap: the carry is 2^32
+  const std::uint32_t carry = mid < lh ? 0x10000u : 0u;               // 2^32 * 2^16 in the high word
+  const std::uint32_t lo = ll + (mid << 16);
+  const std::uint32_t hi = hh + (mid >> 16) + carry + (lo < ll ? 1u : 0u);
+  return (static_cast<std::uint64_t>(hi) << 32) | lo;
+#else
+  return static_cast<std::uint64_t>(a) * b;
+#endif
+}
+
+// a * b, 32x32 -> 64 bits signed: one SMULL / IMUL (ARMv6-M: libgcc's __aeabi_lmul, which measured shorter there
+// than an inline umul32 with sign corrections, GCC running out of low registers around it).
+constexpr std::int64_t smul32(std::int32_t a, std::int32_t b) noexcept { return static_cast<std::int64_t>(a) * b; }
+
 // |x| as the unsigned type of the same width (well defined for lowest()).
 template <typename I>
 constexpr std::make_unsigned_t<I> uabs(I x) noexcept {
@@ -133,8 +153,13 @@ class fixed {
   }
   // Product rounded to nearest once, saturated. Worst error 0.5 LSB (exact rounding of the exact product).
   friend constexpr fixed operator*(fixed a, fixed b) noexcept {
-    return from_raw(
-        detail::saturate<Storage>(detail::round_shift(Intermediate(a.raw_) * Intermediate(b.raw_), FracBits)));
+    if constexpr (sizeof(Storage) == 4 && sizeof(Intermediate) == 8) {
+      return from_raw(detail::saturate<Storage>(detail::round_shift(
+          static_cast<Intermediate>(detail::smul32(a.raw_, b.raw_)), FracBits)));
+    } else {
+      return from_raw(
+          detail::saturate<Storage>(detail::round_shift(Intermediate(a.raw_) * Intermediate(b.raw_), FracBits)));
+    }
   }
   // Quotient rounded to nearest (<= 0.5 LSB), saturated; see the header comment for division by zero.
   friend constexpr fixed operator/(fixed a, fixed b) noexcept {

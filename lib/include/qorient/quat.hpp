@@ -101,7 +101,13 @@ template <typename T>
       return narrow_wide_sum<T, F>(u64(p0) + u64(p1) + u64(p2) + u64(p3), top, 4);
     }
   };
-  auto p = [](T u, T v) constexpr noexcept { return i64(u.raw()) * i64(v.raw()); };
+  auto p = [](T u, T v) constexpr noexcept -> i64 {
+    if constexpr (sizeof(S) == 4) {
+      return smul32(u.raw(), v.raw());
+    } else {
+      return i64(u.raw()) * i64(v.raw());
+    }
+  };
   return {sum4(p(a.w, b.w), -p(a.x, b.x), -p(a.y, b.y), -p(a.z, b.z)),
           sum4(p(a.w, b.x), p(a.x, b.w), p(a.y, b.z), -p(a.z, b.y)),
           sum4(p(a.w, b.y), -p(a.x, b.z), p(a.y, b.w), p(a.z, b.x)),

@@ -83,22 +83,6 @@ constexpr u64 isqrt_round_bitwise(u64 n) noexcept {
 }
 
 
-// a * b, 32x32 -> 64 bits. ARMv6-M (Cortex-M0/M0+) has only a 32x32 -> 32 MULS: four 16x16 products inline,
-// about 20 instructions instead of a libgcc __aeabi_lmul call; one UMULL (or x86 MUL) elsewhere.
-constexpr u64 umul32(std::uint32_t a, std::uint32_t b) noexcept {
-#if defined(__ARM_ARCH_6M__)
-  const std::uint32_t al = a & 0xffffu, ah = a >> 16, bl = b & 0xffffu, bh = b >> 16;
-  const std::uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
-  const std::uint32_t mid = lh + hl;                                  // may wrap: the carry is 2^32
-  const std::uint32_t carry = mid < lh ? 0x10000u : 0u;               // 2^32 * 2^16 in the high word
-  const std::uint32_t lo = ll + (mid << 16);
-  const std::uint32_t hi = hh + (mid >> 16) + carry + (lo < ll ? 1u : 0u);
-  return (u64(hi) << 32) | lo;
-#else
-  return u64(a) * b;
-#endif
-}
-
 // Leading zero bits of v != 0: the builtin with GCC and Clang (CLZ on ARMv7-M, LZCNT/BSR on x86, libgcc's
 // table-driven __clzsi2 on ARMv6-M, which is shorter than an inline search), portable code elsewhere.
 constexpr unsigned clz32(std::uint32_t v) noexcept {
@@ -540,7 +524,7 @@ constexpr void accumulate_wide(u64&, std::int32_t&) noexcept {}
 template <typename S, typename I, unsigned F, typename... Rest>
 constexpr void accumulate_wide(u64& acc, std::int32_t& top, fixed<S, I, F> a, fixed<S, I, F> b,
                                Rest... rest) noexcept {
-  const i64 p = static_cast<i64>(a.raw()) * static_cast<i64>(b.raw());
+  const i64 p = smul32(a.raw(), b.raw());
   acc += static_cast<u64>(p);
   top += static_cast<std::int32_t>(floor_shift(p, 56));  // in [-64, 64]
   accumulate_wide<S, I, F>(acc, top, rest...);
