@@ -161,9 +161,10 @@ constexpr T norm(quat<T> q) noexcept {
 }
 
 // q / |q|. Status zero_length (value: identity) for the zero quaternion, not_finite (value: identity) for NaN or
-// infinite float components. Fixed: any magnitude, the raw integers scaled exactly (<= 1 LSB per component);
-// float: 1 / sqrt(|q|^2), rescaled by the largest component when |q|^2 under- or overflows. Measured worst for
-// |q| in [0.5, 1.5]: float 1.6e-7, double 2.9e-16, q2_30 0.59 LSB, q2_14 and q16_16 0.5 LSB.
+// infinite float components. Fixed: any magnitude, one 32x32->64 product per component by 2^63 / |q| from a table
+// seed and Newton steps (detail::normalize_raw, no division; <= 0.78 LSB per component by construction); float:
+// 1 / sqrt(|q|^2), rescaled by the largest component when |q|^2 under- or overflows. Measured worst for |q| in
+// [0.5, 1.5]: float 1.6e-7, double 2.9e-16, q2_30 0.72 LSB, q2_14 and q16_16 0.5 LSB (docs/accuracy.md).
 template <typename T>
 constexpr result<quat<T>> normalize(quat<T> q) noexcept {
   if constexpr (detail::fixed_v<T>) {

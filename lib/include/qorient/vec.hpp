@@ -76,7 +76,7 @@ constexpr T norm(vec3<T> v) noexcept {
 
 // v / |v|. Status zero_length (value: the zero vector) when v == 0 (fixed) or |v| underflows to 0 (float);
 // not_finite (value: zero) for NaN or infinite float components.
-// Fixed: the raw integers scaled exactly (any magnitude), <= 0.75 LSB by construction, asserted <= 1 LSB
+// Fixed: any magnitude, as quaternion normalize (detail::normalize_raw), <= 0.78 LSB by construction, asserted <= 1 LSB
 // (tests/lib/vec_test.cpp). Float: v / sqrt(|v|^2), asserted <= 2 ULP; rescaled by the largest component when
 // |v|^2 is not a normal number.
 template <typename T>

@@ -335,8 +335,8 @@ struct fixed_info<fixed<S, I, F>> {
 
 }  // namespace detail
 
-// sqrt(x) correctly rounded (<= 0.5 LSB, measured: exact rounding over all inputs tested). Digit-by-digit integer
-// square root of raw * 2^F. x <= 0 gives 0 (defined result for negative input). Never saturates except q1_31's
+// sqrt(x) correctly rounded (<= 0.5 LSB, measured: exact rounding over all inputs tested): the exact integer
+// square root of raw * 2^F (detail::isqrt_floor: a table-seeded Newton estimate fixed up by exact steps). x <= 0 gives 0 (defined result for negative input). Never saturates except q1_31's
 // sqrt of values within 2^-32 of 1, which clamp to max().
 template <typename S, typename I, unsigned F>
 constexpr fixed<S, I, F> sqrt(fixed<S, I, F> x) noexcept {
