@@ -25,6 +25,7 @@
 #define QORIENT_EULER_HPP
 
 #include <cstdint>
+#include <type_traits>
 
 #include <qorient/detail/exact.hpp>
 #include <qorient/mat.hpp>
@@ -103,12 +104,11 @@ constexpr mat3<T> euler_to_mat3(euler_angles<T> a, euler_sequence seq, euler_fra
   return to_mat3(from_euler(a, seq, frame));
 }
 
-// Euler angles of a unit quaternion (any sign; a non-unit q gives the angles of q / |q|). Measured worst away
-// from gimbal lock (second >= 0.5 rad from it), against the exact angles of the same q: float 3.1e-7 rad,
-// double 5.3e-16, q2_30 3.3e-9 (3.5 LSB of q2_30), q2_14 2.0e-4, q16_16 3.6e-5; from_euler(to_euler(q)) == +-q to
-// float 2.4e-7, q2_30 3 LSB everywhere, including at and around gimbal lock.
+namespace detail {
+
+// to_euler in T itself (double, fixed point, float on targets without double hardware).
 template <typename T>
-constexpr euler_decomposition<T> to_euler(quat<T> q, euler_sequence seq, euler_frame frame) noexcept {
+constexpr euler_decomposition<T> to_euler_in(quat<T> q, euler_sequence seq, euler_frame frame) noexcept {
   using A = angle_t<T>;
   detail::euler_axes ax = detail::axes_of(seq);
   const bool intrinsic = frame == euler_frame::intrinsic;
@@ -166,9 +166,129 @@ constexpr euler_decomposition<T> to_euler(quat<T> q, euler_sequence seq, euler_f
   return r;
 }
 
-// Euler angles of a rotation matrix: to_euler(from_mat3(m), seq, frame).
+// Float Euler angles evaluated in double (targets with double hardware): the half-angle sums and differences of
+// the float components are exact in double, the products and sums below round at 2^-53, and each angle is rounded
+// to float once, so the result is within about 0.5 float ULP of the exact angles of the input.
+// atan2(y, x) in double for a float result, any finite (y, x), 0 for (0, 0), (-pi, pi] (y == -0 gives +0 / +pi).
+// Octant reduction to |t| <= tan(pi/8) with one division (t = y/x, (y - x)/(y + x) or -x/y, plus 0, pi/4 or
+// pi/2), then atan t = t + t^3 P(t^2), P of degree 5 Chebyshev-fitted here (mpmath chebyfit): relative error
+// 2^-33, far below the float rounding. No table and no integer conversion (NaN stays NaN, no UB).
+constexpr double atan2_for_float(double y, double x) noexcept {
+  constexpr double tan_pi8 = 0x1.a827999fcef32p-2;
+  constexpr double pio4 = 0x1.921fb54442d18p-1, pio2 = 0x1.921fb54442d18p+0, pi = 0x1.921fb54442d18p+1;
+  const double ax = x < 0.0 ? -x : x, ay = y < 0.0 ? -y : y;
+  const bool low = ay <= ax * tan_pi8;  // angle of (ax, ay) in [0, pi/8]
+  const bool high = ax < ay * tan_pi8;  // in (3pi/8, pi/2]
+  const double num = low ? ay : high ? -ax : ay - ax;
+  double den = low ? ax : high ? ay : ay + ax;
+  if (den == 0.0) den = 1.0;  // (0, 0): num == 0
+  const double t = num / den;
+  const double z = t * t;
+  const double p = -0x1.5555554c0aef3p-2 +
+                   z * (0x1.99997b13bead1p-3 +
+                        z * (-0x1.248a173238684p-3 +
+                             z * (0x1.c57bad2e925f0p-4 + z * (-0x1.614448bd30a84p-4 + z * 0x1.9d8b2344d1c3cp-5))));
+  double r = (low ? 0.0 : high ? pio2 : pio4) + (t + t * z * p);
+  if (x < 0.0) r = pi - r;
+  return y < 0.0 ? -r : r;
+}
+
+// Float to_euler from the components of any nonzero multiple of the quaternion, in double.
+constexpr euler_decomposition<float> to_euler_wide(const quat<double>& q, euler_sequence seq,
+                                                   euler_frame frame) noexcept {
+  euler_axes ax = axes_of(seq);
+  const bool intrinsic = frame == euler_frame::intrinsic;
+  if (intrinsic) {
+    const unsigned t = ax.i;
+    ax.i = ax.k;
+    ax.k = t;
+  }
+  const bool proper = ax.i == ax.k;
+  if (proper) ax.k = 3 - ax.i - ax.j;
+  const bool even = (ax.j == (ax.i + 1) % 3);
+  const double qi = component(q, ax.i), qj = component(q, ax.j);
+  const double qk = even ? component(q, ax.k) : -component(q, ax.k);
+  double a = proper ? q.w : q.w - qj;
+  double b = proper ? qi : qi + qk;
+  double c = proper ? qj : qj + q.w;
+  double d = proper ? qk : qk - qi;
+  const double x2 = a * a + b * b, y2 = c * c + d * d;  // hab^2, hcd^2
+  // second = 2 atan2(hcd, hab) (proper), minus pi/2 (Tait-Bryan), as one atan2 of the doubled angle.
+  const double r2 = 2.0 * sqrt(x2 * y2);  // 2 hab hcd
+  constexpr double root_eps = static_cast<double>(sqrt(scalar_traits<float>::epsilon()));
+  constexpr double eps = scalar_traits<float>::epsilon();
+  // min(x2, y2) <= max(x2, y2) k for k < 1, without a branch on which is smaller.
+  const bool lock = (x2 <= y2 * (root_eps * root_eps)) | (y2 <= x2 * (root_eps * root_eps));
+  const bool snap = (x2 <= y2 * (eps * eps)) | (y2 <= x2 * (eps * eps));
+  // first = half_sum - half_diff = arg((a + ib)(c - id)), third = half_sum + half_diff = arg((a + ib)(c + id)).
+  // At the singular value the carried angle, 2 half_sum or -+2 half_diff, is one of them with (a, b) or (c, d)
+  // replaced, and the other is 0 (the same placement as to_euler_in).
+  if (snap) {
+    if (y2 <= x2) {
+      c = a;
+      d = intrinsic ? b : -b;
+    } else {
+      a = c;
+      b = intrinsic ? d : -d;
+    }
+  }
+  const double ac = a * c, bd = b * d, bc = b * c, ad = a * d;
+  const double fy = bc - ad, fx = ac + bd, ty = (!proper && !even) ? -(bc + ad) : bc + ad, tx = ac - bd;
+  const double sy = proper ? r2 : y2 - x2, sx = proper ? x2 - y2 : r2;
+  // Three independent atan2: the compiler interleaves them (measured faster than a two-lane SIMD version).
+  const double f = atan2_for_float(fy, fx), t = atan2_for_float(ty, tx), second = atan2_for_float(sy, sx);
+  const float pi = scalar_traits<float>::pi();
+  float first = snap && intrinsic ? 0.0f : static_cast<float>(f);
+  float third = snap && !intrinsic ? 0.0f : static_cast<float>(t);
+  if (!(first > -pi)) first = pi;  // rounding to float can give -pi
+  if (!(third > -pi)) third = pi;
+  euler_decomposition<float> r{};
+  r.angles = intrinsic ? euler_angles<float>{third, static_cast<float>(second), first}
+                       : euler_angles<float>{first, static_cast<float>(second), third};
+  r.gimbal_lock = lock;
+  return r;
+}
+
+// A multiple of the quaternion of m, 4 q_n q, from the row of Shepperd's method (as from_mat3) with the largest
+// 4 q_n^2, in double. Euler angles do not depend on the scale or sign, so no square root or division.
+constexpr quat<double> scaled_quat_of(const mat3<float>& m) noexcept {
+  const double m00 = m(0, 0), m11 = m(1, 1), m22 = m(2, 2);
+  const double d0 = 1.0 + (m00 + m11 + m22), d1 = 1.0 + (m00 - m11 - m22), d2 = 1.0 + (m11 - m00 - m22),
+               d3 = 1.0 + (m22 - m00 - m11);
+  const double s21 = double(m(2, 1)) - m(1, 2), s02 = double(m(0, 2)) - m(2, 0), s10 = double(m(1, 0)) - m(0, 1);
+  const double p01 = double(m(0, 1)) + m(1, 0), p02 = double(m(0, 2)) + m(2, 0), p12 = double(m(1, 2)) + m(2, 1);
+  const bool pw = (d0 >= d1) & (d0 >= d2) & (d0 >= d3);  // the order of from_mat3's tests
+  const bool px = (d1 >= d2) & (d1 >= d3);
+  const bool py = d2 >= d3;
+  return {pw ? d0 : px ? s21 : py ? s02 : s10, pw ? s21 : px ? d1 : py ? p01 : p02,
+          pw ? s02 : px ? p01 : py ? d2 : p12, pw ? s10 : px ? p02 : py ? p12 : d3};
+}
+
+}  // namespace detail
+
+// Euler angles of a unit quaternion (any sign; a non-unit q gives the angles of q / |q|). Measured worst away
+// from gimbal lock (second >= 0.5 rad from it), against the exact angles of the same q: float 1.2e-7 rad
+// (0.50 ULP of the angle; evaluated in double, detail::to_euler_wide; float without double hardware, M0+/M4F,
+// runs to_euler_in: 3.1e-7 with the host's atan2), double 5.3e-16, q2_30 3.3e-9 (3.5 LSB of q2_30), q2_14 2.0e-4,
+// q16_16 3.6e-5; from_euler(to_euler(q)) == +-q to float 1.8e-7, q2_30 3 LSB everywhere, including at and around
+// gimbal lock. Float in double also stays accurate for |q| from 2^-100 to 2^100 (float hypot under/overflows).
+template <typename T>
+constexpr euler_decomposition<T> to_euler(quat<T> q, euler_sequence seq, euler_frame frame) noexcept {
+#if !defined(QORIENT_DETAIL_FLOAT_NATIVE)
+  if constexpr (std::is_same_v<T, float>) return detail::to_euler_wide({q.w, q.x, q.y, q.z}, seq, frame);
+  else
+#endif
+  return detail::to_euler_in(q, seq, frame);
+}
+
+// Euler angles of a rotation matrix: to_euler(from_mat3(m), seq, frame). Float with double hardware: the same
+// angles without rounding the quaternion to float (detail::scaled_quat_of), one rounding per angle.
 template <typename T>
 constexpr euler_decomposition<T> to_euler(const mat3<T>& m, euler_sequence seq, euler_frame frame) noexcept {
+#if !defined(QORIENT_DETAIL_FLOAT_NATIVE)
+  if constexpr (std::is_same_v<T, float>) return detail::to_euler_wide(detail::scaled_quat_of(m), seq, frame);
+  else
+#endif
   return to_euler(from_mat3(m), seq, frame);
 }
 
