@@ -312,6 +312,38 @@ TEST(SlerpFloat, NonFiniteOrHugeTGivesADefinedUnitResult) {
             1e-7L);
 }
 
+// Float slerp's short-arc kernel runs on two double lanes at run time and as scalar code in constant evaluation,
+// with the same operations in the same order: the results must be bit-identical (the general path too: t outside
+// [0, 1], the long arc, inputs far from unit).
+constexpr qorient::quatf kSa{0.9f, 0.1f, -0.3f, 0.2f}, kSb{0.2f, 0.7f, 0.1f, -0.5f};
+constexpr qorient::quatf kSn{-0.9f, -0.1f, 0.3f, 0.2001f};  // nearly antipodal to kSa
+constexpr qorient::quatf kSu = qorient::normalize(kSa).value;
+constexpr float kSt[5] = {0.f, 0.3f, 0.5f, 1.f, 1.6f};
+struct slerp_row {
+  qorient::quatf s[5], n[5], u[5], l[5];
+};
+constexpr slerp_row slerp_at_compile_time() {
+  slerp_row r{};
+  for (int i = 0; i < 5; ++i) {
+    r.s[i] = qorient::slerp(kSa, kSb, kSt[i]);
+    r.n[i] = qorient::slerp(kSu, kSn, kSt[i]);
+    r.u[i] = qorient::slerp(kSu, kSu, kSt[i]);
+    r.l[i] = qorient::slerp_long(kSu, kSb, kSt[i]);
+  }
+  return r;
+}
+TEST(SlerpFloat, ConstantEvaluationMatchesRunTime) {
+  constexpr slerp_row c = slerp_at_compile_time();
+  for (int i = 0; i < 5; ++i) {
+    volatile float vt = kSt[i];  // keep the run-time calls at run time
+    const float t = vt;
+    EXPECT_EQ(c.s[i], qorient::slerp(kSa, kSb, t)) << i;
+    EXPECT_EQ(c.n[i], qorient::slerp(kSu, kSn, t)) << i;
+    EXPECT_EQ(c.u[i], qorient::slerp(kSu, kSu, t)) << i;
+    EXPECT_EQ(c.l[i], qorient::slerp_long(kSu, kSb, t)) << i;
+  }
+}
+
 TEST(SlerpFloat, NonFiniteBlendInputIsReported) {
   const qorient::quatf q[2] = {qorient::quatf::identity(), {NAN, 0.f, 0.f, 0.f}};
   const float w[2] = {1.f, 1.f};

@@ -13,15 +13,18 @@
 // b's direction orthogonal to a, computed without cancellation at either end; slerp = cos(2 t phi) a +
 // sin(2 t phi) e. Float evaluates in double and rounds once at the end; fixed uses the exact sums of products.
 // Exactly opposite inputs on the long arc (e undefined) turn towards e = (-x, w, -z, y), orthogonal to a.
+// Float, short arc, t in [0, 1], |q|^2 within 1e-4 of 1 (the common case): a shorter kernel with the weights
+// sin((1 - t) theta) / sin(theta), sin(t theta) / sin(theta) from sin^2(phi) without forming theta (see
+// slerp_float_short); everything else takes the general float kernel (slerp_float_general).
 //
 // Measured worst error of slerp (qorient_accuracy_interp, tests/accuracy/interp_accuracy.cpp, 200k cases per class:
 // random, nearly equal, nearly antipodal, |dot| within 50 ULP of 1; t in {0, 1, 1/2, random in [0, 1]}):
 //   float   9.9e-8 rad, |norm - 1| 5.3e-8 (0.25 ULP per component: the rounding of the exact result);
 //   double  9.7e-16 rad (3 ULP per component);  q2_30 4.4 LSB;  q16_16 3.5 LSB per component of the exact result.
 //   Extrapolated t in [-1, 1.9]: float 9.6e-8 rad, double 2.0e-15 rad, q2_30 6.6 LSB, q16_16 6.3 LSB.
-// Speed (tests/bench/interp_bench.cpp, x86-64 Release, CPU time on a shared 2-core host): float slerp 0.73x-0.83x
-// Eigen's time in two runs (the 0.5x target is not reached: see the float kernel below), double ~85 ns,
-// q2_30 ~500 ns per call.
+// Speed (tests/bench/interp_bench.cpp, x86-64 Release, CPU time on a shared 2-core host): float slerp 0.45x-0.47x
+// Eigen's time (short-arc kernel, t in [0, 1]; ~150 instructions per call, the general kernel ~220), double ~85 ns,
+// q2_30 ~300-500 ns per call.
 #ifndef QORIENT_SLERP_HPP
 #define QORIENT_SLERP_HPP
 
@@ -131,11 +134,8 @@ constexpr quat<T> unit_or_identity(quat<T> q) noexcept {
 //                  Chebyshev interpolant on [0, 1/2] (absolute error 3.1e-10); pi/2 minus that when |h| > |g|;
 //   sin, cos       of a = 2 t phi by Taylor polynomials to degree 13 / 14 on [-pi/2, pi/2] (< 7e-10), reduced by pi
 //                  outside (extrapolated t, long arc).
-// Cost: ~150 scalar double multiplies and adds per call (~220 SSE2 instructions): without FMA in the x86-64 baseline
-// the call is bound by the two FP ports, not by latency (Estrin instead of Horner changed nothing). Measured (one
-// run): the normalisation, dots and final combination alone take 0.57x Eigen's slerp time, the polynomials 0.3x more;
-// a two-lane SIMD variant was 17% faster and skipping the input scaling 0%. The 1.5e-7 rad bound needs the double
-// evaluation, so the 0.5x is not reached (0.73x-0.83x measured).
+// Cost: ~150 scalar double multiplies and adds per call (~220 SSE2 instructions), 0.8x Eigen's slerp time. Used for
+// extrapolated t, the long arc and inputs far from unit; the common case takes slerp_float_short below (0.45x).
 namespace slerpf {
 // G(m) = sum g[i] m^i.
 inline constexpr double g[10] = {0x1.fffffffdf5887p-1, 0x1.5555620f681b8p-3,  0x1.332cb65a49834p-4,
@@ -166,7 +166,7 @@ constexpr bool unit_scale(double n2, double* r) noexcept {
 }
 }  // namespace slerpf
 
-constexpr quat<float> slerp_float(quat<float> qa, quat<float> qb, float t, bool shortest) noexcept {
+constexpr quat<float> slerp_float_general(quat<float> qa, quat<float> qb, float t, bool shortest) noexcept {
   using namespace slerpf;
   double a[4] = {qa.w, qa.x, qa.y, qa.z}, b[4] = {qb.w, qb.x, qb.y, qb.z};
   const double na = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3];
@@ -233,6 +233,120 @@ constexpr quat<float> slerp_float(quat<float> qa, quat<float> qb, float t, bool 
   }
   return {static_cast<float>(ka * a[0] + kb * b[0]), static_cast<float>(ka * a[1] + kb * b[1]),
           static_cast<float>(ka * a[2] + kb * b[2]), static_cast<float>(ka * a[3] + kb * b[3])};
+}
+
+namespace slerpf {
+// The short-arc kernel's polynomials, as coefficient pairs for two double lanes, evaluated by Estrin's scheme (short
+// dependency chains, so that independent calls overlap):
+//   G2(m) = 2 asin(sqrt(m)) / sqrt(m) on [0, 1/2] = lo(m) + m^5 hi(m), lo and hi of degree 4 side by side (2 g[i]
+//   and 2 g[i + 5]: absolute error 6.2e-10);
+//   S(z) = sin(sqrt(z)) / sqrt(z) on [0, (pi/2)^2], a degree-5 Chebyshev interpolant (relative error 2.7e-11), the
+//   same coefficient in both lanes.
+inline constexpr double g2p[5][2] = {{2 * g[0], 2 * g[5]}, {2 * g[1], 2 * g[6]}, {2 * g[2], 2 * g[7]},
+                                     {2 * g[3], 2 * g[8]}, {2 * g[4], 2 * g[9]}};
+inline constexpr double sz[6] = {0x1.ffffffffda6a9p-1,  -0x1.555555443234fp-3, 0x1.11110bff9bf1fp-7,
+                                 -0x1.a017cfcc49b74p-13, 0x1.717015d10fdb8p-19, -0x1.9a69640143f50p-26};
+}  // namespace slerpf
+
+// The short arc for t in [0, 1] and inputs with |q|^2 within 1e-4 of 1 (false: not handled, use the general path).
+// Weights k_a = sin((1 - t) theta) / sin(theta) and k_b = sin(t theta) / sin(theta) as
+//   k = t S(t^2 theta^2) theta / sin(theta),  theta^2 = m G2(m)^2,  theta / sin(theta) = G2(m) / sqrt(2 + 2c),
+// from c = cos(theta) = |dot(a, b)| / (|a| |b|) and m = sin^2(theta / 2) = (1 - c) / 2 in [0, 1/2]; theta itself is
+// never formed, so the rounding of c in double (~5e-16 absolute) moves the weights by ~1e-15 at every angle, equal
+// and opposite inputs included (acos(dot) would put sqrt(5e-16) into theta near 0), and there is no division by
+// sin(theta). 1 / |q| = 1 - e/2 + 3e^2/8 for e = |q|^2 - 1 (relative error < 4e-13). Measured weight error 2.6e-10
+// absolute (a 4001 x 201 grid of c and t against long double); the float result is rounded once from the double
+// combination: slerp's measured error (header comment) stays the rounding of the exact result.
+// At run time with SSE2 (x86-64): two double lanes (GCC/Clang vectors); in constant evaluation, on other targets
+// (Cortex-M has no double SIMD; AArch64 NEON would suit but is untested) and other compilers: the scalar code
+// below. Both do the same operations in the same order, so they give the same result without FMA contraction
+// (tests/lib/slerp_test.cpp compares them).
+#if defined(QORIENT_DETAIL_VECTOR_EXT) && defined(__SSE2__)
+#define QORIENT_DETAIL_SLERP_V2D 1
+namespace slerpf {
+typedef double v2d_t __attribute__((vector_size(16)));
+typedef double v4d_t __attribute__((vector_size(32)));
+typedef long long v2l_t __attribute__((vector_size(16)));
+inline constexpr v2d_t g2v[5] = {{g2p[0][0], g2p[0][1]}, {g2p[1][0], g2p[1][1]}, {g2p[2][0], g2p[2][1]},
+                                 {g2p[3][0], g2p[3][1]}, {g2p[4][0], g2p[4][1]}};
+inline constexpr v2d_t szv[6] = {{sz[0], sz[0]}, {sz[1], sz[1]}, {sz[2], sz[2]},
+                                 {sz[3], sz[3]}, {sz[4], sz[4]}, {sz[5], sz[5]}};
+
+inline bool short_v2d(const quat<float>& qa, const quat<float>& qb, float t, quat<float>* out) noexcept {
+  // The coefficient pairs loaded from memory (as known constants, GCC rebuilds each pair from a scalar).
+  const v2d_t* c = szv;
+  const v2d_t* gp = g2v;
+  __asm__("" : "+r"(c), "+r"(gp));
+  const v2d_t one{1.0, 1.0};
+  const v2l_t sign_b = {0, std::numeric_limits<long long>::lowest()};  // the sign bit of lane b
+  const v2l_t no_sign = {std::numeric_limits<long long>::max(), std::numeric_limits<long long>::max()};
+  const v4d_t da = __builtin_convertvector(__builtin_bit_cast(v4f_t, qa), v4d_t);
+  const v4d_t db = __builtin_convertvector(__builtin_bit_cast(v4f_t, qb), v4d_t);
+  const v2d_t a0 = __builtin_shufflevector(da, da, 0, 1), a1 = __builtin_shufflevector(da, da, 2, 3);
+  const v2d_t b0 = __builtin_shufflevector(db, db, 0, 1), b1 = __builtin_shufflevector(db, db, 2, 3);
+  const v2d_t pa = a0 * a0 + a1 * a1, pb = b0 * b0 + b1 * b1, pd = a0 * b0 + a1 * b1;
+  const v2d_t e = (__builtin_shufflevector(pa, pb, 0, 2) + __builtin_shufflevector(pa, pb, 1, 3)) - one;
+  const v2d_t e2 = e * e;
+  if (!(e2[0] + e2[1] < 1e-8)) return false;  // both |e| < 1e-4; false for NaN and inf
+  const v2d_t r = one + e * (v2d_t{-0.5, -0.5} + v2d_t{0.375, 0.375} * e);
+  const v2d_t dd = pd + __builtin_shufflevector(pd, pd, 1, 0);  // the dot in both lanes
+  const double cs = __builtin_bit_cast(v2d_t, __builtin_bit_cast(v2l_t, dd) & no_sign)[0] * (r[0] * r[1]);
+  const double m = 0.5 - 0.5 * cs;
+  const v2d_t mv{m, m}, m2 = mv * mv, m4 = m2 * m2;
+  const v2d_t gq = (gp[0] + gp[1] * mv) + m2 * (gp[2] + gp[3] * mv) + m4 * gp[4];  // {lo, hi}
+  const double g2 = gq[0] + (m4[0] * m) * gq[1];
+  const double th2 = m * (g2 * g2);
+  const double ratio = g2 / sqrt(2.0 + 2.0 * cs);
+  const double td = t;
+  const v2d_t tt = {1.0 - td, td};
+  const v2d_t z = (tt * tt) * th2, z2 = z * z;
+  const v2d_t sc = (c[0] + c[1] * z) + z2 * ((c[2] + c[3] * z) + z2 * (c[4] + c[5] * z));
+  const v2d_t w = __builtin_bit_cast(
+      v2d_t, __builtin_bit_cast(v2l_t, (tt * sc) * (r * ratio)) ^ (__builtin_bit_cast(v2l_t, dd) & sign_b));
+  const v2d_t wa = __builtin_shufflevector(w, w, 0, 0), wb = __builtin_shufflevector(w, w, 1, 1);
+  const v4d_t o = __builtin_shufflevector(wa * a0 + wb * b0, wa * a1 + wb * b1, 0, 1, 2, 3);
+  *out = __builtin_bit_cast(quat<float>, __builtin_convertvector(o, v4f_t));
+  return true;
+}
+}  // namespace slerpf
+#endif
+
+constexpr bool slerp_float_short(quat<float> qa, quat<float> qb, float t, quat<float>* out) noexcept {
+  using namespace slerpf;
+#if defined(QORIENT_DETAIL_SLERP_V2D)
+  if (!__builtin_is_constant_evaluated()) return short_v2d(qa, qb, t, out);
+#endif
+  const double a[4] = {qa.w, qa.x, qa.y, qa.z}, b[4] = {qb.w, qb.x, qb.y, qb.z};
+  const double ea = ((a[0] * a[0] + a[2] * a[2]) + (a[1] * a[1] + a[3] * a[3])) - 1.0;
+  const double eb = ((b[0] * b[0] + b[2] * b[2]) + (b[1] * b[1] + b[3] * b[3])) - 1.0;
+  if (!(ea * ea + eb * eb < 1e-8)) return false;
+  const double ra = 1.0 + ea * (-0.5 + 0.375 * ea), rb = 1.0 + eb * (-0.5 + 0.375 * eb);
+  const double d = (a[0] * b[0] + a[2] * b[2]) + (a[1] * b[1] + a[3] * b[3]);
+  const double cs = abs(d) * (ra * rb);
+  const double m = 0.5 - 0.5 * cs, m2 = m * m, m4 = m2 * m2;
+  double gq[2] = {};
+  for (int i = 0; i < 2; ++i)
+    gq[i] = (g2p[0][i] + g2p[1][i] * m) + m2 * (g2p[2][i] + g2p[3][i] * m) + m4 * g2p[4][i];
+  const double g2 = gq[0] + (m4 * m) * gq[1];
+  const double th2 = m * (g2 * g2);
+  const double ratio = g2 / sqrt(2.0 + 2.0 * cs);
+  const double td = t, tt[2] = {1.0 - td, td}, rr[2] = {ra, rb};
+  double w[2] = {};
+  for (int i = 0; i < 2; ++i) {
+    const double z = (tt[i] * tt[i]) * th2, z2 = z * z;
+    const double sc = (sz[0] + sz[1] * z) + z2 * ((sz[2] + sz[3] * z) + z2 * (sz[4] + sz[5] * z));
+    w[i] = (tt[i] * sc) * (rr[i] * ratio);
+  }
+  w[1] = copysign(w[1], d);  // w[1] >= 0: the sign flip of the vector code
+  *out = {static_cast<float>(w[0] * a[0] + w[1] * b[0]), static_cast<float>(w[0] * a[1] + w[1] * b[1]),
+          static_cast<float>(w[0] * a[2] + w[1] * b[2]), static_cast<float>(w[0] * a[3] + w[1] * b[3])};
+  return true;
+}
+
+constexpr quat<float> slerp_float(quat<float> qa, quat<float> qb, float t, bool shortest) noexcept {
+  quat<float> r{};
+  if (shortest && t >= 0.0f && t <= 1.0f && slerp_float_short(qa, qb, t, &r)) return r;
+  return slerp_float_general(qa, qb, t, shortest);
 }
 
 template <typename T>
