@@ -124,7 +124,8 @@ constexpr u64 rsqrt_core(u64 m) noexcept {
   const u64 y1 = (y0 * (t >> 31)) >> 17;           // y0 (3 - V y0^2) / 2, Q31
   const u64 p2 = m30 * ((y1 * y1) >> 30);          // V y1^2, Q62
   const i64 err = static_cast<i64>(u64(1) << 62) - static_cast<i64>(p2);  // |err| < 2^47
-  const i64 corr = floor_shift<i64>(static_cast<i64>(y1) * floor_shift<i64>(err + (i64(1) << 15), 16), 47);  // y1 err / 2, Q31
+  const i64 e16 = floor_shift<i64>(err + (i64(1) << 15), 16);            // err / 2^16, rounded
+  const i64 corr = floor_shift<i64>(static_cast<i64>(y1) * e16, 47);      // y1 err / 2, Q31
   return static_cast<u64>(static_cast<i64>(y1) + corr);
 }
 
@@ -336,7 +337,8 @@ struct fixed_info<fixed<S, I, F>> {
 }  // namespace detail
 
 // sqrt(x) correctly rounded (<= 0.5 LSB, measured: exact rounding over all inputs tested): the exact integer
-// square root of raw * 2^F (detail::isqrt_floor: a table-seeded Newton estimate fixed up by exact steps). x <= 0 gives 0 (defined result for negative input). Never saturates except q1_31's
+// square root of raw * 2^F (detail::isqrt_floor: a table-seeded Newton estimate fixed up by exact steps).
+// x <= 0 gives 0 (defined result for negative input). Never saturates except q1_31's
 // sqrt of values within 2^-32 of 1, which clamp to max().
 template <typename S, typename I, unsigned F>
 constexpr fixed<S, I, F> sqrt(fixed<S, I, F> x) noexcept {
