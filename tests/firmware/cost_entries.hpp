@@ -103,9 +103,20 @@ __attribute__((noinline)) void quat_normalize_f() {
   g_fqo[3] = c.z;
 }
 
+// slerp from q to unit(r), that unit quaternion computed at compile time (the entry counts slerp alone).
+template <typename T>
+struct sio {
+  static constexpr qorient::quat<T> unit_r =
+      qorient::normalize(qorient::quat<T>{T(0.8), T(0.36), T(-0.48), T(0.01)}).value;
+  static volatile typename T::storage_type u[4];
+  static qorient::quat<T> in_u() { return {T::from_raw(u[0]), T::from_raw(u[1]), T::from_raw(u[2]), T::from_raw(u[3])}; }
+};
+template <typename T>
+volatile typename T::storage_type sio<T>::u[4] = {sio<T>::unit_r.w.raw(), sio<T>::unit_r.x.raw(),
+                                                  sio<T>::unit_r.y.raw(), sio<T>::unit_r.z.raw()};
 template <typename T>
 __attribute__((noinline)) void quat_slerp() {
-  qio<T>::put(qorient::slerp(qio<T>::in_q(), qorient::normalize(qio<T>::in_r()).value, T(0.3)));
+  qio<T>::put(qorient::slerp(qio<T>::in_q(), sio<T>::in_u(), T(0.3)));
 }
 template <typename T>
 __attribute__((noinline)) void quat_to_euler() {
