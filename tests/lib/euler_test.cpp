@@ -300,6 +300,48 @@ TYPED_TEST(EulerTest, IntrinsicEqualsReversedExtrinsic) {
   }
 }
 
+// Float and double: a NaN component gives NaN angles in every convention (no plausible-looking clamped angle).
+TYPED_TEST(EulerTest, NanInputGivesNanAngles) {
+  using T = TypeParam;
+  if constexpr (!scalar_traits<T>::is_fixed) {
+    const T nan = std::numeric_limits<T>::quiet_NaN();
+    for (const quat<T>& q : {quat<T>{nan, T(0), T(0), T(0)}, quat<T>{T(0.5), T(0.5), nan, T(0.5)}})
+      for (euler_sequence s : kSeqs)
+        for (euler_frame f : kFrames) {
+          const euler_decomposition<T> e = to_euler(q, s, f);
+          EXPECT_TRUE(std::isnan(e.angles.first) && std::isnan(e.angles.second) && std::isnan(e.angles.third))
+              << name(s, f) << ": " << e.angles.first << " " << e.angles.second << " " << e.angles.third;
+        }
+  }
+}
+
+// Float and double: the angles of s q equal those of q for s far from 1 (2^-100 .. 2^100; float hypot of the raw
+// components would under- or overflow there).
+TYPED_TEST(EulerTest, ScaledQuaternionGivesTheSameAngles) {
+  using T = TypeParam;
+  if constexpr (!scalar_traits<T>::is_fixed) {
+    rng r(44);
+    for (int n = 0; n < 200; ++n) {
+      const quat<T> q = random_quat<T>(r);
+      for (T s : {T(0x1p100), T(0x1p-100), T(0x1p60), T(0x1p-60), T(3e30), T(1e-30)})
+        for (euler_sequence sq : kSeqs) {
+          const euler_angles<T> a = to_euler(q, sq, euler_frame::intrinsic).angles;
+          const euler_angles<T> b = to_euler(q * s, sq, euler_frame::intrinsic).angles;
+          const T tol = T(8) * std::numeric_limits<T>::epsilon() * T(4);
+          EXPECT_NEAR(double(a.first), double(b.first), double(tol)) << name(sq, euler_frame::intrinsic) << " " << s;
+          EXPECT_NEAR(double(a.second), double(b.second), double(tol)) << name(sq, euler_frame::intrinsic) << " " << s;
+          EXPECT_NEAR(double(a.third), double(b.third), double(tol)) << name(sq, euler_frame::intrinsic) << " " << s;
+          // The kernel in T itself (float on targets without double hardware, Cortex-M0+/M4F).
+          const euler_angles<T> c = detail::to_euler_in(q, sq, euler_frame::intrinsic).angles;
+          const euler_angles<T> d = detail::to_euler_in(q * s, sq, euler_frame::intrinsic).angles;
+          EXPECT_NEAR(double(c.first), double(d.first), double(tol)) << name(sq, euler_frame::intrinsic) << " " << s;
+          EXPECT_NEAR(double(c.second), double(d.second), double(tol)) << name(sq, euler_frame::intrinsic) << " " << s;
+          EXPECT_NEAR(double(c.third), double(d.third), double(tol)) << name(sq, euler_frame::intrinsic) << " " << s;
+        }
+    }
+  }
+}
+
 TYPED_TEST(EulerTest, IdentityAndNearIdentity) {
   using T = TypeParam;
   for (euler_sequence s : kSeqs) {

@@ -25,6 +25,7 @@
 #define QORIENT_EULER_HPP
 
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 
 #include <qorient/detail/exact.hpp>
@@ -121,6 +122,13 @@ constexpr euler_decomposition<T> to_euler_in(quat<T> q, euler_sequence seq, eule
   if (proper) ax.k = 3 - ax.i - ax.j;
   // Parity of (i, j, k): +1 for a cyclic order of x, y, z.
   const bool even = (ax.j == (ax.i + 1) % 3);
+  if constexpr (!fixed_v<T>) {
+    // Far from unit length the sums of squares in hypot_n would under- or overflow: rescale (angles do not depend
+    // on the scale; the division rounds each component once, ~1 ULP of the angles).
+    constexpr T big = T(1) / (std::numeric_limits<T>::epsilon() * std::numeric_limits<T>::epsilon());
+    const T m = max(max(abs(q.w), abs(q.x)), max(abs(q.y), abs(q.z)));
+    if (m > big || (m < T(1) / big && m > T(0))) q = q * (T(1) / m);
+  }
   const T qi = detail::component(q, ax.i), qj = detail::component(q, ax.j);
   const T qk = even ? detail::component(q, ax.k) : -detail::component(q, ax.k);
   // Tait-Bryan sequences turned into proper ones by a 90-degree change of basis (a..d scaled by sqrt(2)).
@@ -157,9 +165,9 @@ constexpr euler_decomposition<T> to_euler_in(quat<T> q, euler_sequence seq, eule
     third = detail::angle_add(half_sum, half_diff);
   }
   if (!proper && !even) third = -third;
-  // -pi is outside (-pi, pi]: only negation of pi can produce it.
-  if (!(first > -scalar_traits<A>::pi())) first = scalar_traits<A>::pi();
-  if (!(third > -scalar_traits<A>::pi())) third = scalar_traits<A>::pi();
+  // -pi is outside (-pi, pi]: only negation of pi can produce it. (NaN input: NaN angles, not a clamped pi.)
+  if (first <= -scalar_traits<A>::pi()) first = scalar_traits<A>::pi();
+  if (third <= -scalar_traits<A>::pi()) third = scalar_traits<A>::pi();
   euler_decomposition<T> r{};
   r.angles = intrinsic ? euler_angles<T>{third, second, first} : euler_angles<T>{first, second, third};
   r.gimbal_lock = lock;
@@ -240,8 +248,8 @@ constexpr euler_decomposition<float> to_euler_wide(const quat<double>& q, euler_
   const float pi = scalar_traits<float>::pi();
   float first = snap && intrinsic ? 0.0f : static_cast<float>(f);
   float third = snap && !intrinsic ? 0.0f : static_cast<float>(t);
-  if (!(first > -pi)) first = pi;  // rounding to float can give -pi
-  if (!(third > -pi)) third = pi;
+  if (first <= -pi) first = pi;  // rounding to float can give -pi (NaN input stays NaN)
+  if (third <= -pi) third = pi;
   euler_decomposition<float> r{};
   r.angles = intrinsic ? euler_angles<float>{third, static_cast<float>(second), first}
                        : euler_angles<float>{first, static_cast<float>(second), third};
