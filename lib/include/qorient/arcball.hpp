@@ -149,6 +149,17 @@ struct arcball_options {
 #define QORIENT_DETAIL_ARC_HOT inline
 #define QORIENT_DETAIL_ARC_COLD
 #endif
+// drag_fast: inline into drag, except on ARMv6-M (Cortex-M0/M0+), where its 64-bit arithmetic needs a large frame
+// that would otherwise lie under every general-path call of drag (the call costs ~1% of an update there).
+// There drag also sends the points outside the round region to the general path (the same results), so that the
+// projections of those points are not called from drag_fast's frame either.
+#if defined(__ARM_ARCH_6M__)
+#define QORIENT_DETAIL_ARC_FAST QORIENT_DETAIL_ARC_COLD
+#define QORIENT_DETAIL_ARC_FAST_SPLIT 1
+#else
+#define QORIENT_DETAIL_ARC_FAST QORIENT_DETAIL_ARC_HOT
+#define QORIENT_DETAIL_ARC_FAST_SPLIT 0
+#endif
 
 namespace detail {
 namespace arc {
@@ -281,26 +292,33 @@ constexpr raw3 project_outside(i64 xs, i64 ys, int s, u64 u, arcball_projection 
   return {rsh(c * k, 31), rsh(sn * k, 31), static_cast<i64>(ushift_round((t2 >> 31) * static_cast<u64>(k), 33))};
 }
 
-// The ball point of the pointer offset (dx, dy) (view y already up) in Q30.
-// Error (measured, tests/lib/arcball_test.cpp): <= 3 LSB per component against the exact unit vector.
-constexpr raw3 project_fixed(i64 dx, i64 dy, const axis& ax, const axis& ay, arcball_projection proj) noexcept {
+// d >= 2^16 radii (|dx| >= 2^16 rx or |dy| >= 2^16 ry): z < 2^-32 on the sheet, 0 on the sphere; the direction of
+// (dx / rx, dy / ry) = (dx ry, dy rx), both reduced below 2^31 (relative error 2^-30) before the exact
+// normalisation.
+constexpr bool far_offset(u64 ux, u64 uy, const axis& ax, const axis& ay) noexcept {
+  return ux >= (static_cast<u64>(ax.r) << 16) || uy >= (static_cast<u64>(ay.r) << 16);
+}
+QORIENT_DETAIL_ARC_COLD constexpr raw3 project_far(i64 dx, i64 dy, const axis& ax, const axis& ay) noexcept {
   const u64 ux = uabs(dx), uy = uabs(dy);
-  if (ux >= (static_cast<u64>(ax.r) << 16) || uy >= (static_cast<u64>(ay.r) << 16)) {
-    // d >= 2^16 radii: z < 2^-32 on the sheet, 0 on the sphere; the direction of (dx / rx, dy / ry) =
-    // (dx ry, dy rx), both reduced below 2^31 (relative error 2^-30) before the exact normalisation.
-    i64 vx = dx, vy = dy;
-    if (ax.r != ay.r) {
-      const unsigned s = reduce_shift(ux > uy ? ux : uy);
-      vx = shift_round(dx, static_cast<int>(s)) * ay.r;  // < 2^62
-      vy = shift_round(dy, static_cast<int>(s)) * ax.r;
-    }
-    const unsigned s2 = reduce_shift(uabs(vx) > uabs(vy) ? uabs(vx) : uabs(vy));
-    vx = shift_round(vx, static_cast<int>(s2));
-    vy = shift_round(vy, static_cast<int>(s2));
-    raw3 o{0, 0, 0};
-    if (!unit_raw3(vx, vy, 0, &o)) return {0, 0, i64(1) << 30};  // unreachable: the offset is >= 2^16
-    return {o.x, o.y, 0};
+  i64 vx = dx, vy = dy;
+  if (ax.r != ay.r) {
+    const unsigned s = reduce_shift(ux > uy ? ux : uy);
+    vx = shift_round(dx, static_cast<int>(s)) * ay.r;  // < 2^62
+    vy = shift_round(dy, static_cast<int>(s)) * ax.r;
   }
+  const unsigned s2 = reduce_shift(uabs(vx) > uabs(vy) ? uabs(vx) : uabs(vy));
+  vx = shift_round(vx, static_cast<int>(s2));
+  vy = shift_round(vy, static_cast<int>(s2));
+  raw3 o{0, 0, 0};
+  if (!unit_raw3(vx, vy, 0, &o)) return {0, 0, i64(1) << 30};  // unreachable: the offset is >= 2^16
+  return {o.x, o.y, 0};
+}
+
+// The ball point of the pointer offset (dx, dy) (view y already up) in Q30 for an offset that is not far_offset.
+// Error (measured, tests/lib/arcball_test.cpp): <= 3 LSB per component against the exact unit vector.
+QORIENT_DETAIL_ARC_COLD constexpr raw3 project_near(i64 dx, i64 dy, const axis& ax, const axis& ay,
+                                                    arcball_projection proj) noexcept {
+  const u64 ux = uabs(dx), uy = uabs(dy);
   const i64 x = to_q30(dx, ax), y = to_q30(dy, ay);  // |x|, |y| < 2^46
   const u64 mxy = uabs(x) > uabs(y) ? uabs(x) : uabs(y);
   const unsigned len = mxy == 0 ? 0 : 64 - clz64(mxy);
@@ -344,23 +362,32 @@ constexpr rawq rule_doubling(const raw3& a, const raw3& b) noexcept {
   const i64 cx = a.y * b.z - a.z * b.y, cy = a.z * b.x - a.x * b.z, cz = a.x * b.y - a.y * b.x;  // Q60
   return {rsh(d, 30), rsh(cx, 30), rsh(cy, 30), rsh(cz, 30)};
 }
-constexpr rawq rule_fixed(const raw3& a, const raw3& b, bool doubling) noexcept {
-  if (doubling) return rule_doubling(a, b);
+// The half-way rule normalize(1 + a.b, a x b); false (out untouched) for antiparallel a, b.
+QORIENT_DETAIL_ARC_COLD constexpr bool rule_half(const raw3& a, const raw3& b, rawq* out) noexcept {
   const i64 d = dot30(a, b);
   const i64 cx = a.y * b.z - a.z * b.y, cy = a.z * b.x - a.x * b.z, cz = a.x * b.y - a.y * b.x;  // Q60
   const i64 w60 = (i64(1) << 60) + d;  // 1 + a.b, Q60, in [0, 2^61]
-  if (w60 <= (i64(1) << 24)) {         // antiparallel within 2^-18 rad
-    raw3 o{0, 0, 0};
-    if (!unit_raw3(a.y, -a.x, 0, &o)) return {0, 0, i64(1) << 30, 0};  // a = +-e_z cannot be opposite to b
-    return {0, o.x, o.y, 0};
-  }
+  if (w60 <= (i64(1) << 24)) return false;  // antiparallel within 2^-18 rad
   // Normalised by its own norm (not sqrt(2 (1 + a.b)), which assumes exactly unit a, b and fails near antiparallel).
   const i64 q[4] = {round_shift(w60, 30), round_shift(cx, 30), round_shift(cy, 30), round_shift(cz, 30)};
   const u64 n2 = uabs(q[0]) * uabs(q[0]) + uabs(q[1]) * uabs(q[1]) + uabs(q[2]) * uabs(q[2]) + uabs(q[3]) * uabs(q[3]);
   const rsq r = rsqrt_scaled(n2);  // 1/|q| = Y 2^(k - 61) in Q60 units -> Y 2^(k - 31)
   const int sh = 31 - r.k;
   const i64 y = static_cast<i64>(r.y);
-  return {shift_round(q[0] * y, sh), shift_round(q[1] * y, sh), shift_round(q[2] * y, sh), shift_round(q[3] * y, sh)};
+  *out = {shift_round(q[0] * y, sh), shift_round(q[1] * y, sh), shift_round(q[2] * y, sh), shift_round(q[3] * y, sh)};
+  return true;
+}
+QORIENT_DETAIL_ARC_COLD constexpr rawq rule_doubling_cold(const raw3& a, const raw3& b) noexcept {
+  return rule_doubling(a, b);
+}
+// (A driver of out-of-line steps, so that its frame stays small.)
+constexpr rawq rule_fixed(const raw3& a, const raw3& b, bool doubling) noexcept {
+  if (doubling) return rule_doubling_cold(a, b);
+  rawq q{0, 0, 0, 0};
+  if (rule_half(a, b, &q)) return q;
+  raw3 o{0, 0, 0};  // antiparallel: the half turn about a x e_z
+  if (!unit_raw3(a.y, -a.x, 0, &o)) return {0, 0, i64(1) << 30, 0};  // a = +-e_z cannot be opposite to b
+  return {0, o.x, o.y, 0};
 }
 
 // r (Q30) * q (raw, F fraction bits), rounded once per component to F bits. No overflow for |r|, |q| <= 2.
@@ -457,7 +484,7 @@ constexpr u64 div_pow2(unsigned n, u64 d) noexcept {
   return q;
 }
 
-// A round ball (rx == ry == r) prepared for project_fixed_round: the exact region bound d^2 < lim (r^2 + 1 for the
+// A round ball (rx == ry == r) prepared for the round region (arcball_geometry::project_fast, project_fixed_any): the exact region bound d^2 < lim (r^2 + 1 for the
 // sphere, floor(r^2 / 2) + 1 for the sheet; 0 for an elliptic ball: never), r^2, and for the sheet's sphere
 // region, where a = r^2 - d^2 is in [r^2 / 2, r^2]: a fixed shift j with r^2 2^j in [2^61, 2^62), so that a 2^j
 // is in rsqrt_core's [2^60, 2^62) with no normalisation per point, and zm = round(2^62 / (r 2^(j/2))) in
@@ -483,26 +510,29 @@ constexpr round_ball make_round_ball(i64 r, arcball_projection proj) noexcept { 
 // (drag; begin, the general drag and arcball_rotation through project_fixed_any, the same code), so all paths see
 // the same ball points. Error against the exact unit vector
 // (measured by qorient_accuracy_arcball, r = 300): 1.95 LSB per component (hyperbolic), 2.82 (sphere).
-// The round-ball region of project_fixed_round: |dx|, |dy| < 2^30, d2 = dx^2 + dy^2, ball.lim != 0.
+// The round-ball region: |dx|, |dy| < 2^30, d2 = dx^2 + dy^2, ball.lim != 0.
+// Inside (d2 < ball.lim, so ux, uy <= r < 2^31: the reciprocal multiply of to_q30).
+QORIENT_DETAIL_ARC_HOT constexpr raw3 project_round_inside(i64 dx, i64 dy, u64 ux, u64 uy, u64 d2, const axis& ax,
+                                                           const round_ball& ball) noexcept {
+  const i64 qx = static_cast<i64>((ux * ax.m + ax.half) >> ax.sh);
+  const i64 qy = static_cast<i64>((uy * ax.m + ax.half) >> ax.sh);
+  const i64 x = dx < 0 ? -qx : qx, y = dy < 0 ? -qy : qy;
+  const u64 a = ball.r2 - d2;  // < 2^62
+  if (!ball.sphere) {          // a in [r^2 / 2, r^2]: the prepared shift and scale
+    const u64 m = a << ball.zj;
+    const u64 sm = ((m >> 31) * rsqrt_core(m)) >> 30;  // sqrt(a 2^j), < 2^31
+    return {x, y, static_cast<i64>((sm * ball.zm + (u64(1) << 31)) >> 32)};
+  }
+  if (a == 0) return {x, y, 0};
+  const unsigned sh = (clz64(a) - 2) & ~1u;  // a 4^k in [2^60, 2^62), k = sh / 2
+  const u64 m = a << sh;
+  const u64 sm = ((m >> 31) * rsqrt_core(m)) >> 30;  // sqrt(a 4^k), < 2^31
+  const unsigned zs = ax.sh + sh / 2;
+  return {x, y, static_cast<i64>((sm * ax.m + (u64(1) << (zs - 1))) >> zs)};
+}
 QORIENT_DETAIL_ARC_HOT constexpr raw3 project_round_region(i64 dx, i64 dy, u64 ux, u64 uy, u64 d2, const axis& ax,
                                                            const round_ball& ball, arcball_projection proj) noexcept {
-  if (d2 < ball.lim) {  // so ux, uy <= r < 2^31: the reciprocal multiply of to_q30
-    const i64 qx = static_cast<i64>((ux * ax.m + ax.half) >> ax.sh);
-    const i64 qy = static_cast<i64>((uy * ax.m + ax.half) >> ax.sh);
-    const i64 x = dx < 0 ? -qx : qx, y = dy < 0 ? -qy : qy;
-    const u64 a = ball.r2 - d2;  // < 2^62
-    if (!ball.sphere) {          // a in [r^2 / 2, r^2]: the prepared shift and scale
-      const u64 m = a << ball.zj;
-      const u64 sm = ((m >> 31) * rsqrt_core(m)) >> 30;  // sqrt(a 2^j), < 2^31
-      return {x, y, static_cast<i64>((sm * ball.zm + (u64(1) << 31)) >> 32)};
-    }
-    if (a == 0) return {x, y, 0};
-    const unsigned sh = (clz64(a) - 2) & ~1u;  // a 4^k in [2^60, 2^62), k = sh / 2
-    const u64 m = a << sh;
-    const u64 sm = ((m >> 31) * rsqrt_core(m)) >> 30;  // sqrt(a 4^k), < 2^31
-    const unsigned zs = ax.sh + sh / 2;
-    return {x, y, static_cast<i64>((sm * ax.m + (u64(1) << (zs - 1))) >> zs)};
-  }
+  if (d2 < ball.lim) return project_round_inside(dx, dy, ux, uy, d2, ax, ball);
   return project_round_outside(dx, dy, d2, ax.r, proj);
 }
 
@@ -512,30 +542,29 @@ QORIENT_DETAIL_ARC_HOT constexpr raw3 project_round_region(i64 dx, i64 dy, u64 u
 // (drag; begin, the general drag and arcball_rotation through project_fixed_any, the same code), so all paths see
 // the same ball points. Error against the exact unit vector
 // (measured by qorient_accuracy_arcball, r = 300): 1.95 LSB per component (hyperbolic), 2.82 (sphere).
-QORIENT_DETAIL_ARC_HOT constexpr raw3 project_fixed_round(i64 dx, i64 dy, const axis& ax, const axis& ay,
-                                                          const round_ball& ball, arcball_projection proj) noexcept {
-  const u64 ux = uabs(dx), uy = uabs(dy);
-  if ((ux | uy) < (u64(1) << 30)) {
-    const u64 d2 = ux * ux + uy * uy;  // < 2^61
-    if (d2 < ball.lim || ball.lim != 0) return project_round_region(dx, dy, ux, uy, d2, ax, ball, proj);
-  }
-  return project_fixed(dx, dy, ax, ay, proj);
-}
-// The same for the set-up paths (begin, the general drag), out of line: the round region and the general
+// The same for the set-up paths (begin, the general drag): the round region, its outside and the general
 // projection are siblings there, not nested, so that their stack frames do not add up.
-QORIENT_DETAIL_ARC_COLD constexpr raw3 project_round_cold(i64 dx, i64 dy, u64 d2, const axis& ax,
-                                                         const round_ball& ball, arcball_projection proj) noexcept {
-  return project_round_region(dx, dy, uabs(dx), uabs(dy), d2, ax, ball, proj);
+QORIENT_DETAIL_ARC_COLD constexpr raw3 project_round_in(i64 dx, i64 dy, const axis& ax, const round_ball& ball) noexcept {
+  const u64 ux = uabs(dx), uy = uabs(dy);
+  return project_round_inside(dx, dy, ux, uy, ux * ux + uy * uy, ax, ball);
 }
-QORIENT_DETAIL_ARC_COLD constexpr raw3 project_fixed_cold(i64 dx, i64 dy, const axis& ax, const axis& ay,
-                                                         arcball_projection proj) noexcept {
-  return project_fixed(dx, dy, ax, ay, proj);
+QORIENT_DETAIL_ARC_COLD constexpr bool round_inside(i64 dx, i64 dy, const round_ball& ball) noexcept {
+  const u64 ux = uabs(dx), uy = uabs(dy);
+  return (ux | uy) < (u64(1) << 30) && ball.lim != 0 && ux * ux + uy * uy < ball.lim;
+}
+QORIENT_DETAIL_ARC_COLD constexpr raw3 project_round_out(i64 dx, i64 dy, i64 r, arcball_projection proj) noexcept {
+  const u64 ux = uabs(dx), uy = uabs(dy);
+  return project_round_outside(dx, dy, ux * ux + uy * uy, r, proj);
 }
 constexpr raw3 project_fixed_any(i64 dx, i64 dy, const axis& ax, const axis& ay, const round_ball& ball,
                                  arcball_projection proj) noexcept {
   const u64 ux = uabs(dx), uy = uabs(dy);
-  if ((ux | uy) < (u64(1) << 30) && ball.lim != 0) return project_round_cold(dx, dy, ux * ux + uy * uy, ax, ball, proj);
-  return project_fixed_cold(dx, dy, ax, ay, proj);
+  if ((ux | uy) < (u64(1) << 30) && ball.lim != 0) {
+    if (round_inside(dx, dy, ball)) return project_round_in(dx, dy, ax, ball);
+    return project_round_out(dx, dy, ax.r, proj);
+  }
+  if (far_offset(ux, uy, ax, ay)) return project_far(dx, dy, ax, ay);
+  return project_near(dx, dy, ax, ay, proj);
 }
 
 template <typename T>
@@ -570,22 +599,34 @@ constexpr bool unit30(vec3<T> v, raw3* out) noexcept {
 // exceeds 2^61), with 1 / |c|^2 = 1 + e to first order (c is unit within 0.75 LSB per component, so |e| < 2^-28 and
 // the neglected e^2 < 2^-56): v is then perpendicular to c within 2^-16 LSB, and the unit result stays within
 // ~1 LSB of the plane even where |v| is small (p near the axis), instead of (1 LSB + |e|) / |v|.
-constexpr raw3 constrain_fixed(const raw3& p, const raw3& c) noexcept {
+// v in Q46 (constrain_fixed); false when v is the rounding residue of a point on the axis.
+QORIENT_DETAIL_ARC_COLD constexpr bool constrain_v(const raw3& p, const raw3& c, raw3* v) noexcept {
   const i64 e = (i64(1) << 60) - dot30(c, c);                    // 1 - |c|^2, Q60, |e| < 2^32
   const i64 p0 = dot30(p, c);                                     // Q60, |p0| < 2^61
   const i64 pc = p0 + rsh(rsh(p0, 31) * e, 29);                   // p.c / |c|^2, Q60
   const i64 ph = floor_shift<i64>(pc, 30), pl = pc - ph * (i64(1) << 30);  // pc = ph 2^30 + pl, 0 <= pl < 2^30
-  const i64 vx = p.x * (i64(1) << 16) - (rsh(c.x * ph, 14) + rsh(c.x * pl, 44));
-  const i64 vy = p.y * (i64(1) << 16) - (rsh(c.y * ph, 14) + rsh(c.y * pl, 44));
-  const i64 vz = p.z * (i64(1) << 16) - (rsh(c.z * ph, 14) + rsh(c.z * pl, 44));
-  raw3 o{0, 0, 0};
-  const bool tiny = uabs(vx) + uabs(vy) + uabs(vz) <= (u64(8) << 16);  // rounding residue of a point on the axis
-  if (!tiny && unit_raw3(vx, vy, vz, &o)) {
-    if (o.z < 0) return {-o.x, -o.y, -o.z};
-    return o;
+  v->x = p.x * (i64(1) << 16) - (rsh(c.x * ph, 14) + rsh(c.x * pl, 44));
+  v->y = p.y * (i64(1) << 16) - (rsh(c.y * ph, 14) + rsh(c.y * pl, 44));
+  v->z = p.z * (i64(1) << 16) - (rsh(c.z * ph, 14) + rsh(c.z * pl, 44));
+  return uabs(v->x) + uabs(v->y) + uabs(v->z) > (u64(8) << 16);
+}
+// (A driver of out-of-line steps writing to *out, so that its frame stays small.)
+QORIENT_DETAIL_ARC_COLD constexpr void constrain_fixed_to(const raw3& p, const raw3& c, raw3* out) noexcept {
+  const raw3 cc = c;
+  if (constrain_v(p, cc, out) && unit_raw3(out->x, out->y, out->z, out)) {
+    if (out->z < 0) *out = {-out->x, -out->y, -out->z};
+    return;
   }
-  if (!unit_raw3(-c.y, c.x, 0, &o)) return {i64(1) << 30, 0, 0};
-  return {o.x, o.y, 0};
+  if (!unit_raw3(-cc.y, cc.x, 0, out)) {
+    *out = {i64(1) << 30, 0, 0};
+    return;
+  }
+  out->z = 0;
+}
+constexpr raw3 constrain_fixed(const raw3& p, const raw3& c) noexcept {
+  raw3 o{0, 0, 0};
+  constrain_fixed_to(p, c, &o);
+  return o;
 }
 
 // --- float / double ------------------------------------------------------------------------------------------------
@@ -681,11 +722,9 @@ constexpr vec3<T> constrain_float(vec3<T> p, vec3<T> c) noexcept {
 // --- shared ----------------------------------------------------------------------------------------------------------
 
 // q^gain about q's own axis (shortest-arc sign): the half angle atan2(|v|, w) of canonical(q) scaled by gain.
+// (A driver of out-of-line steps: the scaled half angle, the axis and the sine and cosine are siblings.)
 template <typename T>
-constexpr quat<T> scale_rotation(quat<T> q, arcball_gain_t<T> gain) noexcept {
-  const quat<T> c = canonical(q);
-  const result<vec3<T>> n = normalize(c.vec());
-  if (!n.ok()) return quat<T>::identity();
+QORIENT_DETAIL_ARC_COLD constexpr angle_t<T> scaled_half_angle(const quat<T>& c, arcball_gain_t<T> gain) noexcept {
   const angle_t<T> phi = atan2(norm(c.vec()), c.w);
   angle_t<T> h{};
   if constexpr (scalar_traits<T>::is_fixed) {
@@ -700,35 +739,63 @@ constexpr quat<T> scale_rotation(quat<T> q, arcball_gain_t<T> gain) noexcept {
   } else {
     h = phi * gain;
   }
-  const sin_cos<T> sc = sincos_as<T>(h);
-  return {sc.cos, n.value.x * sc.sin, n.value.y * sc.sin, n.value.z * sc.sin};
+  return h;
+}
+template <typename T>
+QORIENT_DETAIL_ARC_COLD constexpr result<vec3<T>> normalize_cold(const vec3<T>& v) noexcept {
+  return normalize(v);
+}
+template <typename T>
+QORIENT_DETAIL_ARC_COLD constexpr sin_cos<T> sincos_cold(angle_t<T> h) noexcept {
+  return sincos_as<T>(h);
+}
+template <typename T>
+QORIENT_DETAIL_ARC_COLD constexpr void scale_rotation_in(quat<T>* q, arcball_gain_t<T> gain) noexcept {
+  const quat<T> c = canonical(*q);
+  const result<vec3<T>> n = normalize_cold(c.vec());
+  if (!n.ok()) {
+    *q = quat<T>::identity();
+    return;
+  }
+  const sin_cos<T> sc = sincos_cold<T>(scaled_half_angle(c, gain));
+  *q = {sc.cos, n.value.x * sc.sin, n.value.y * sc.sin, n.value.z * sc.sin};
+}
+template <typename T>
+constexpr quat<T> scale_rotation(quat<T> q, arcball_gain_t<T> gain) noexcept {
+  scale_rotation_in(&q, gain);
+  return q;
 }
 
 // First-order renormalisation q (3 - |q|^2) / 2 when |q| is within 2^-9 of 1, else a full normalize.
 // Leaves ||q| - 1| <= 1.5 LSB (fixed) / 2 ULP (float) (measured by the 10M-update soak, tests/bench).
+// The first-order step of renormalize; false (q unchanged) when |q| is not within 2^-9 of 1.
 template <typename T>
-constexpr quat<T> renormalize(quat<T> q) noexcept {
+QORIENT_DETAIL_ARC_COLD constexpr bool renormalize_near(quat<T>* q) noexcept {
   if constexpr (scalar_traits<T>::is_fixed) {
-    using S = decltype(q.w.raw());
+    using S = decltype(q->w.raw());
     constexpr unsigned f = T::frac_bits;
-    const i64 w = q.w.raw(), x = q.x.raw(), y = q.y.raw(), z = q.z.raw();
+    const i64 w = q->w.raw(), x = q->x.raw(), y = q->y.raw(), z = q->z.raw();
     const i64 n2 = w * w + x * x + y * y + z * z;  // Q(2f), |q| <= 2
     const i64 delta = (i64(1) << (2 * f)) - n2;
-    if (uabs(delta) > (u64(1) << (2 * f - 9))) {
-      const result<quat<T>> r = normalize(q);
-      return r.value;
-    }
+    if (uabs(delta) > (u64(1) << (2 * f - 9))) return false;
     const i64 dd = round_shift(delta, f);  // Q(f), |dd| <= 2^(f - 9)
-    return {T::from_raw(saturate<S>(w + round_shift(w * dd, f + 1))),
-            T::from_raw(saturate<S>(x + round_shift(x * dd, f + 1))),
-            T::from_raw(saturate<S>(y + round_shift(y * dd, f + 1))),
-            T::from_raw(saturate<S>(z + round_shift(z * dd, f + 1)))};
+    *q = {T::from_raw(saturate<S>(w + round_shift(w * dd, f + 1))),
+          T::from_raw(saturate<S>(x + round_shift(x * dd, f + 1))),
+          T::from_raw(saturate<S>(y + round_shift(y * dd, f + 1))),
+          T::from_raw(saturate<S>(z + round_shift(z * dd, f + 1)))};
   } else {
-    const T n2 = dot(q, q);
+    const T n2 = dot(*q, *q);
     const T delta = T(1) - n2;
-    if (!(abs(delta) <= T(1.0 / 512))) return normalize(q).value;
-    return q * (T(1) + T(0.5) * delta);
+    if (!(abs(delta) <= T(1.0 / 512))) return false;
+    *q = *q * (T(1) + T(0.5) * delta);
   }
+  return true;
+}
+// (A driver: the first-order step and the full normalize are siblings.)
+template <typename T>
+constexpr quat<T> renormalize(quat<T> q) noexcept {
+  if (renormalize_near(&q)) return q;
+  return normalize(q).value;
 }
 
 template <typename T>
@@ -838,20 +905,77 @@ class arcball_geometry {
 
   // What the drag fast path of arcball needs, fixed at begin: the signed y scale and the prepared ball.
   struct fast_params {
+    std::uint32_t x_lo, x_span, y_lo, y_span;  // fixed: the inputs with |p - c| < 2^30 of a round ball
     detail::arc::i64 ys;            // fixed: +1 (y up) or -1 (y down)
-    detail::arc::round_ball ball;   // fixed: see detail::arc::project_fixed_round
+    detail::arc::round_ball ball;   // fixed: see detail::arc::round_ball
     T inv_ry;                       // float: +-1 / ry, the sign of the y axis folded in (exact)
     arcball_projection proj;
   };
   constexpr fast_params fast(arcball_y yaxis, arcball_projection proj) const noexcept {
-    return {yaxis == arcball_y::down ? -1 : 1, ball(proj), yaxis == arcball_y::down ? -inv_ry_ : inv_ry_, proj};
+    fast_params f{0, 0, 0, 0, yaxis == arcball_y::down ? -1 : 1, ball(proj),
+                  yaxis == arcball_y::down ? -inv_ry_ : inv_ry_, proj};
+    if constexpr (fixed_path) {
+      if (f.ball.lim != 0) {  // (else an empty window: 1 > 0)
+        window(detail::arc::to_i64(vp_.cx), &f.x_lo, &f.x_span);
+        window(detail::arc::to_i64(vp_.cy), &f.y_lo, &f.y_span);
+      } else {
+        f.x_lo = f.y_lo = 1;
+      }
+    }
+    return f;
   }
-  // project(p, yaxis, proj) for an integer or fixed-point C, bit-identical to it, with fewer branches.
-  constexpr detail::arc::point_t<T> project_fast(arcball_point<C> p, const fast_params& f) const noexcept {
+  // The raw inputs v (at most 32 bits) with |v - c| < 2^30: [lo, lo + span] (modulo 2^32).
+  static constexpr void window(detail::arc::i64 c, std::uint32_t* lo, std::uint32_t* span) noexcept {
+    using detail::arc::i64;
+    constexpr i64 h = (i64(1) << 30) - 1;
+    const i64 vmin = fixed_input_min(), vmax = fixed_input_max();
+    const i64 l = c - h < vmin ? vmin : c - h, u = c + h > vmax ? vmax : c + h;
+    *lo = static_cast<std::uint32_t>(l);
+    *span = static_cast<std::uint32_t>(u - l);
+  }
+  static constexpr detail::arc::i64 fixed_input_min() noexcept {
+    if constexpr (std::is_integral<C>::value) {
+      return std::numeric_limits<C>::lowest();
+    } else {
+      return std::numeric_limits<decltype(C().raw())>::lowest();
+    }
+  }
+  static constexpr detail::arc::i64 fixed_input_max() noexcept {
+    if constexpr (std::is_integral<C>::value) {
+      return std::numeric_limits<C>::max();
+    } else {
+      return std::numeric_limits<decltype(C().raw())>::max();
+    }
+  }
+  // Whether project_fast takes p: fixed, a round ball and |dx|, |dy| < 2^30 (project_fixed_any's round region);
+  // float, always.
+  // (32-bit: the input's raw integer minus the low end of the window, modulo 2^32, against the window's span.)
+  QORIENT_DETAIL_ARC_HOT constexpr bool fast_region(arcball_point<C> p, const fast_params& f) const noexcept {
+    if constexpr (fixed_path) {
+      using detail::arc::to_i64;
+      using u32 = std::uint32_t;
+      return static_cast<u32>(static_cast<u32>(to_i64(p.x)) - f.x_lo) <= f.x_span &&
+             static_cast<u32>(static_cast<u32>(to_i64(p.y)) - f.y_lo) <= f.y_span;
+    } else {
+      (void)p;
+      (void)f;
+      return true;
+    }
+  }
+  // project(p, yaxis, proj) for an integer or fixed-point C (with QORIENT_DETAIL_ARC_FAST_SPLIT: where
+  // fast_region(p, f)), bit-identical to it, with fewer branches.
+  QORIENT_DETAIL_ARC_HOT constexpr detail::arc::point_t<T> project_fast(arcball_point<C> p,
+                                                                       const fast_params& f) const noexcept {
     using detail::arc::to_i64;
     const detail::arc::i64 dx = to_i64(p.x) - to_i64(vp_.cx), dyd = to_i64(p.y) - to_i64(vp_.cy);
     if constexpr (fixed_path) {
-      return detail::arc::project_fixed_round(dx, dyd * f.ys, ax_, ay_, f.ball, f.proj);
+      const detail::arc::i64 dy = dyd * f.ys;
+      const detail::arc::u64 ux = detail::uabs(dx), uy = detail::uabs(dy);
+      if (QORIENT_DETAIL_ARC_FAST_SPLIT || ((ux | uy) < (detail::arc::u64(1) << 30) && f.ball.lim != 0)) {
+        return detail::arc::project_round_region(dx, dy, ux, uy, ux * ux + uy * uy, ax_, f.ball, f.proj);
+      }
+      if (detail::arc::far_offset(ux, uy, ax_, ay_)) return detail::arc::project_far(dx, dy, ax_, ay_);
+      return detail::arc::project_near(dx, dy, ax_, ay_, f.proj);
     } else {  // |dx|, |dy| < 2^33 and r >= 1: x, y and d^2 finite
       return detail::arc::project_float(static_cast<T>(dx) * inv_rx_, static_cast<T>(dyd) * f.inv_ry, f.proj);
     }
@@ -872,39 +996,57 @@ class arcball_geometry {
 namespace detail {
 namespace arc {
 
+// The search of pick_axis: the best score so far (found) and where the best axis goes.
+template <typename T>
+struct axis_search {
+  std::conditional_t<scalar_traits<T>::is_fixed, i64, T> best;
+  point_t<T>* out;
+  const point_t<T>* a;
+  bool found;
+};
+// One candidate axis c of pick_axis: made unit and scored against the start point; *out and best take it when it
+// beats best (or when !found).
+template <typename T>
+QORIENT_DETAIL_ARC_COLD constexpr void axis_candidate(const vec3<T>& c, axis_search<T>* st) noexcept {
+  if constexpr (scalar_traits<T>::is_fixed) {
+    raw3 cu{0, 0, 0};
+    if (!unit30(c, &cu)) return;
+    const i64 d = dot30(*st->a, cu);
+    const i64 score = d < 0 ? -d : d;
+    if (st->found && !(score < st->best)) return;
+    st->best = score;
+    *st->out = cu;
+  } else {
+    const result<vec3<T>> n = normalize(c);
+    if (!n.ok()) return;
+    const T score = abs(dot(*st->a, n.value));
+    if (st->found && !(score < st->best)) return;
+    st->best = score;
+    *st->out = n.value;
+  }
+  st->found = true;
+}
+template <typename T>
+QORIENT_DETAIL_ARC_COLD constexpr void rotate_to(const quat<T>& q, const vec3<T>& v, vec3<T>* out) noexcept {
+  *out = rotate(q, v);
+}
+
 // The constraint axis for a drag starting at ball point a with orientation q_down, as a point_t; false: none.
 template <typename T>
-constexpr bool pick_axis(const arcball_constraint<T>& k, const point_t<T>& a, const quat<T>& q_down,
-                         point_t<T>* out) noexcept {
+QORIENT_DETAIL_ARC_COLD constexpr bool pick_axis(const arcball_constraint<T>& k, const point_t<T>& a,
+                                                 const quat<T>& q_down, point_t<T>* out) noexcept {
   if (k.axes == nullptr || k.count == 0) return false;
-  bool found = false;
-  std::conditional_t<scalar_traits<T>::is_fixed, i64, T> best{};
+  axis_search<T> st{{}, out, &a, false};
+  vec3<T> c{};
   for (std::size_t i = 0; i < k.count; ++i) {
-    vec3<T> c = k.axes[i];
-    if (k.frame == arcball_frame::object) c = rotate(q_down, c);
-    point_t<T> cu{};
-    if constexpr (scalar_traits<T>::is_fixed) {
-      if (!unit30(c, &cu)) continue;
-      const i64 d = dot30(a, cu);
-      const i64 score = d < 0 ? -d : d;
-      if (!found || score < best) {
-        best = score;
-        *out = cu;
-        found = true;
-      }
+    if (k.frame == arcball_frame::object) {
+      rotate_to(q_down, k.axes[i], &c);
+      axis_candidate<T>(c, &st);
     } else {
-      const result<vec3<T>> n = normalize(c);
-      if (!n.ok()) continue;
-      cu = n.value;
-      const T score = abs(dot(a, cu));
-      if (!found || score < best) {
-        best = score;
-        *out = cu;
-        found = true;
-      }
+      axis_candidate<T>(k.axes[i], &st);
     }
   }
-  return found;
+  return st.found;
 }
 
 template <typename T>
@@ -926,17 +1068,37 @@ constexpr rot_t<T> rotation(const point_t<T>& a, const point_t<T>& b, const arcb
   }
 }
 
+// r * q in T.
+template <typename T>
+constexpr quat<T> compose(const rot_t<T>& r, const quat<T>& q) noexcept {
+  if constexpr (scalar_traits<T>::is_fixed) {
+    return compose_fixed(r, q);
+  } else {
+    return r * q;
+  }
+}
+// r^gain (shortest_arc with gain != 1).
+template <typename T>
+constexpr rot_t<T> scale_rot(const rot_t<T>& r, arcball_gain_t<T> gain) noexcept {
+  if constexpr (scalar_traits<T>::is_fixed) {
+    return to_raw30(scale_rotation(from_raw30<T>(r), gain));
+  } else {
+    return scale_rotation(r, gain);
+  }
+}
+template <typename T>
+QORIENT_DETAIL_ARC_HOT constexpr void scale_rot_in(rot_t<T>* r, arcball_gain_t<T> gain) noexcept {
+  if constexpr (scalar_traits<T>::is_fixed) {
+    *r = scale_rot<T>(*r, gain);
+  } else {
+    scale_rotation_in(r, gain);
+  }
+}
 // r * q in T; for shortest_arc with gain != 1 the rotation is scaled first.
 template <typename T>
 constexpr quat<T> apply(const rot_t<T>& r, const quat<T>& q, const arcball_options<T>& o) noexcept {
   const bool scaled = o.rule == arcball_rule::shortest_arc && o.gain != arcball_gain_t<T>(1);
-  if constexpr (scalar_traits<T>::is_fixed) {
-    if (!scaled) return compose_fixed(r, q);
-    return compose_fixed(to_raw30(scale_rotation(from_raw30<T>(r), o.gain)), q);
-  } else {
-    if (!scaled) return r * q;
-    return scale_rotation(r, o.gain) * q;
-  }
+  return compose<T>(scaled ? scale_rot<T>(r, o.gain) : r, q);
 }
 
 template <typename T>
@@ -1013,19 +1175,19 @@ class arcball {
   }
 
   // Starts a drag at p. Status (drag not started): the viewport's, or not_finite for a NaN/inf float point.
-  [[nodiscard]] constexpr status begin(arcball_point<C> p) noexcept {
+  [[nodiscard]] QORIENT_DETAIL_ARC_HOT constexpr status begin(arcball_point<C> p) noexcept {
     if (geo_.code() != status::ok) return geo_.code();
-    detail::arc::point_t<T> a{};
-    const status s = geo_.project(p, opt_.y, opt_.projection, &a);
+    const status s = project_step(p);
     if (s != status::ok) return s;
-    begin_at(a);
+    begin_at();
     return status::ok;
   }
 
   // Moves the pointer to p; value: the current orientation (unchanged on error). Not dragging: absolute mode
   // returns the orientation unchanged (status ok), incremental mode starts a chain at p.
-  [[nodiscard]] constexpr result<quat<T>> drag(arcball_point<C> p) noexcept {
-    if (fast_) return drag_fast(p);
+  [[nodiscard]] QORIENT_DETAIL_ARC_HOT constexpr result<quat<T>> drag(arcball_point<C> p) noexcept {
+    // (Outside the fast region the general path gives drag_fast's results: the same projection and composition.)
+    if (fast_ && (!QORIENT_DETAIL_ARC_FAST_SPLIT || geo_.fast_region(p, fp_))) return drag_fast(p);
     if (!dragging_) return drag_idle(p);
     return drag_general(p);
   }
@@ -1046,52 +1208,71 @@ class arcball {
   constexpr bool dragging() const noexcept { return dragging_; }
 
  private:
-  // drag for every option set (out of line, so that it does not weigh on drag_fast's registers).
-  // begin after the projection (out of line: its frame and the projection's are siblings).
-  QORIENT_DETAIL_ARC_COLD constexpr void begin_at(const detail::arc::point_t<T>& a) noexcept {
+  // The set-up and general paths are small drivers of out-of-line steps that pass their data through the object
+  // (b_, r_), so that the steps' frames are siblings rather than nested: with 64-bit integer arithmetic a frame on
+  // ARMv6-M is 100-200 bytes, and the deepest chain stays within the library's 512-byte stack figure.
+  // begin after the projection of the start point to b_.
+  QORIENT_DETAIL_ARC_HOT constexpr void begin_at() noexcept {
     q_down_ = q_now_;
-    has_axis_ = detail::arc::pick_axis(opt_.constraint, a, q_down_, &axis_);
-    a_ = has_axis_ ? detail::arc::constrain<T>(a, axis_) : a;
+    has_axis_ = detail::arc::pick_axis(opt_.constraint, b_, q_down_, &axis_);
+    if (has_axis_) constrain_step();
+    a_ = b_;
     dragging_ = true;
-    // The factored shoemake composition (0, b) ((0, -a) q_down), for every absolute drag by [a.b, a x b]; fixed:
-    // only for |q_down| <= 3/2, where it cannot overflow (detail::arc::shoemake_pre_fixed), else compose_fixed.
-    pre_ok_ = true;
-    if constexpr (scalar_traits<T>::is_fixed) pre_ok_ = detail::arc::within_three_halves(q_down_);
-    if (pre_ok_) pre_ = detail::arc::shoemake_pre<T>(a_, q_down_);
+    prepare_pre();
     // The fast path: those drags with no constraint, from integer or fixed-point inputs.
     fast_ = pre_ok_ && opt_.update == arcball_update::absolute && opt_.rule == arcball_rule::shoemake &&
             opt_.angle_doubling && !has_axis_ && !std::is_floating_point<C>::value;
-    if (fast_) fp_ = geo_.fast(opt_.y, opt_.projection);
+    if (fast_) fast_step();
+  }
+  QORIENT_DETAIL_ARC_COLD constexpr void fast_step() noexcept { fp_ = geo_.fast(opt_.y, opt_.projection); }
+  // The factored shoemake composition (0, b) ((0, -a) q_down), for every absolute drag by [a.b, a x b]; fixed:
+  // only for |q_down| <= 3/2, where it cannot overflow (detail::arc::shoemake_pre_fixed), else compose_fixed.
+  QORIENT_DETAIL_ARC_COLD constexpr void prepare_pre() noexcept {
+    pre_ok_ = true;
+    if constexpr (scalar_traits<T>::is_fixed) pre_ok_ = detail::arc::within_three_halves(q_down_);
+    if (pre_ok_) pre_ = detail::arc::shoemake_pre<T>(a_, q_down_);
   }
   // (Separate functions so that begin's stack does not add to drag_general's.)
   QORIENT_DETAIL_ARC_COLD constexpr result<quat<T>> drag_idle(arcball_point<C> p) noexcept {
     const status s = opt_.update == arcball_update::incremental ? begin(p) : geo_.code();
     return {q_now_, s};
   }
+  // drag for every option set.
   QORIENT_DETAIL_ARC_COLD constexpr result<quat<T>> drag_general(arcball_point<C> p) noexcept {
-    detail::arc::point_t<T> b{};
-    const status s = geo_.project(p, opt_.y, opt_.projection, &b);
+    const status s = project_step(p);
     if (s != status::ok) return {q_now_, s};
-    drag_to(b);
+    if (has_axis_) constrain_step();
+    const bool doubling = opt_.rule == arcball_rule::shoemake && opt_.angle_doubling;
+    if (opt_.update == arcball_update::absolute && pre_ok_ && doubling) {
+      pre_step();
+    } else {
+      rotation_step();
+      if (opt_.rule == arcball_rule::shortest_arc && opt_.gain != arcball_gain_t<T>(1)) scale_step();
+      compose_step();
+      if (opt_.update == arcball_update::incremental) {
+        renormalize_step();
+        a_ = b_;
+      }
+    }
+    if (opt_.canonical) canonical_step();
     return {q_now_, status::ok};
   }
-  QORIENT_DETAIL_ARC_COLD constexpr void drag_to(detail::arc::point_t<T> b) noexcept {
-    if (has_axis_) b = detail::arc::constrain<T>(b, axis_);
-    if (opt_.update == arcball_update::absolute) {
-      if (pre_ok_ && opt_.rule == arcball_rule::shoemake && opt_.angle_doubling) {
-        q_now_ = detail::arc::shoemake_apply<T>(b, pre_);
-      } else {
-        q_now_ = detail::arc::apply<T>(detail::arc::rotation(a_, b, opt_), q_down_, opt_);
-      }
-    } else {
-      q_now_ = detail::arc::renormalize(detail::arc::apply<T>(detail::arc::rotation(a_, b, opt_), q_now_, opt_));
-      a_ = b;
-    }
-    if (opt_.canonical) q_now_ = canonical(q_now_);
+  // The steps of drag_general (b_: the ball point, r_: the drag rotation).
+  QORIENT_DETAIL_ARC_COLD constexpr status project_step(arcball_point<C> p) noexcept {
+    return geo_.project(p, opt_.y, opt_.projection, &b_);
+  }
+  QORIENT_DETAIL_ARC_COLD constexpr void constrain_step() noexcept { b_ = detail::arc::constrain<T>(b_, axis_); }
+  QORIENT_DETAIL_ARC_COLD constexpr void pre_step() noexcept { q_now_ = detail::arc::shoemake_apply<T>(b_, pre_); }
+  QORIENT_DETAIL_ARC_COLD constexpr void rotation_step() noexcept { r_ = detail::arc::rotation(a_, b_, opt_); }
+  QORIENT_DETAIL_ARC_COLD constexpr void scale_step() noexcept { detail::arc::scale_rot_in<T>(&r_, opt_.gain); }
+  QORIENT_DETAIL_ARC_COLD constexpr void renormalize_step() noexcept { q_now_ = detail::arc::renormalize(q_now_); }
+  QORIENT_DETAIL_ARC_COLD constexpr void canonical_step() noexcept { q_now_ = canonical(q_now_); }
+  QORIENT_DETAIL_ARC_COLD constexpr void compose_step() noexcept {
+    q_now_ = detail::arc::compose<T>(r_, opt_.update == arcball_update::absolute ? q_down_ : q_now_);
   }
 
   // drag for the option set begin found: the same results as the general path, fewer branches.
-  constexpr result<quat<T>> drag_fast(arcball_point<C> p) noexcept {
+  QORIENT_DETAIL_ARC_FAST constexpr result<quat<T>> drag_fast(arcball_point<C> p) noexcept {
     quat<T> q = detail::arc::shoemake_apply<T>(geo_.project_fast(p, fp_), pre_);
     if (opt_.canonical) q = canonical(q);
     q_now_ = q;
@@ -1106,6 +1287,8 @@ class arcball {
   quat<T> q_now_ = quat<T>::identity();
   detail::arc::point_t<T> a_{};
   detail::arc::point_t<T> axis_{};
+  detail::arc::point_t<T> b_{};  // scratch of the general path: the ball point
+  detail::arc::rot_t<T> r_{};    // and the drag rotation
   bool has_axis_ = false;
   bool dragging_ = false;
   bool pre_ok_ = false;  // pre_ holds (0, -a) q_down for this drag
