@@ -2,6 +2,10 @@
 // angle_between, rotation_between, typed over float, double, q2_30, q2_14, q16_16.
 #include <qorient/quat.hpp>
 
+#include <array>
+#include <cstdint>
+#include <utility>
+
 #include "rotation_support.hpp"
 
 namespace {
@@ -128,7 +132,7 @@ TYPED_TEST(QuatTest, FixedProductIsExactSumRoundedOnceOverTheWholeRange) {
         check(quat<T>{T::from_raw(a), T::from_raw(a), T::from_raw(a), T::from_raw(a)},
               quat<T>{T::from_raw(b), T::from_raw(b), T::from_raw(b), T::from_raw(b)});
         check(quat<T>{T::from_raw(a), T::from_raw(b), T::from_raw(a), T::from_raw(b)},
-              quat<T>{T::from_raw(b), T::from_raw(a), T::from_raw(S(-b)), T::from_raw(a)});
+              quat<T>{T::from_raw(b), T::from_raw(a), T::from_raw(b == lo ? hi : S(-b)), T::from_raw(a)});
       }
   }
 }
@@ -147,6 +151,63 @@ TYPED_TEST(QuatTest, RuntimeProductEqualsConstantEvaluatedProduct) {
     const quat<T> x = random_quat<T>(r), y = random_quat<T>(r);
     const qld p = mul(to_ld(x), to_ld(y));
     EXPECT_LE(qdiff(to_ld(x * y), p), product_tol<T>());
+  }
+}
+
+// float rotate and to_mat3 (like the product) run SIMD code at run time and the scalar formula in constant
+// evaluation: both must give bit-identical results, over inputs of all signs and magnitudes (not only unit).
+struct simd_case {
+  quat<float> q;
+  vec3<float> v;
+};
+constexpr float lcg_float(unsigned& s) {
+  s = s * 1664525u + 1013904223u;
+  return float(int(s >> 8) - (1 << 23)) / float(1 << 22);  // in [-2, 2), 22 fraction bits
+}
+constexpr std::array<simd_case, 64> simd_cases() {
+  std::array<simd_case, 64> c{};
+  unsigned s = 7;
+  for (auto& e : c) {
+    e.q = {lcg_float(s), lcg_float(s), lcg_float(s), lcg_float(s)};
+    e.v = {lcg_float(s) * 3.0f, lcg_float(s), lcg_float(s) * 0.5f};
+  }
+  return c;
+}
+constexpr std::array<simd_case, 64> k_simd_cases = simd_cases();
+template <std::size_t... I>
+constexpr std::array<vec3<float>, sizeof...(I)> const_rotates(std::index_sequence<I...>) {
+  return {rotate(k_simd_cases[I].q, k_simd_cases[I].v)...};
+}
+template <std::size_t... I>
+constexpr std::array<mat3<float>, sizeof...(I)> const_mats(std::index_sequence<I...>) {
+  return {to_mat3(k_simd_cases[I].q)...};
+}
+template <std::size_t... I>
+constexpr std::array<quat<float>, sizeof...(I)> const_products(std::index_sequence<I...>) {
+  return {(k_simd_cases[I].q * k_simd_cases[(I + 1) % sizeof...(I)].q)...};
+}
+
+TEST(QuatFloat, RuntimeRotateAndMatrixEqualConstantEvaluated) {
+  constexpr auto seq = std::make_index_sequence<64>();
+  constexpr std::array<vec3<float>, 64> rot = const_rotates(seq);
+  constexpr std::array<mat3<float>, 64> mat = const_mats(seq);
+  constexpr std::array<quat<float>, 64> prod = const_products(seq);
+  volatile unsigned salt = 0;  // keeps the run-time calls out of constant folding
+  for (std::size_t i = 0; i < 64; ++i) {
+    const quat<float> q = k_simd_cases[(i + salt) % 64].q;
+    const vec3<float> v = k_simd_cases[(i + salt) % 64].v;
+    const vec3<float> r = rotate(q, v);
+    EXPECT_EQ(__builtin_bit_cast(std::uint32_t, r.x), __builtin_bit_cast(std::uint32_t, rot[i].x)) << i;
+    EXPECT_EQ(__builtin_bit_cast(std::uint32_t, r.y), __builtin_bit_cast(std::uint32_t, rot[i].y)) << i;
+    EXPECT_EQ(__builtin_bit_cast(std::uint32_t, r.z), __builtin_bit_cast(std::uint32_t, rot[i].z)) << i;
+    const mat3<float> m = to_mat3(q);
+    for (int k = 0; k < 9; ++k)
+      EXPECT_EQ(__builtin_bit_cast(std::uint32_t, m.m[k]), __builtin_bit_cast(std::uint32_t, mat[i].m[k])) << i;
+    const quat<float> p = q * k_simd_cases[(i + 1 + salt) % 64].q;
+    EXPECT_EQ(__builtin_bit_cast(std::uint32_t, p.w), __builtin_bit_cast(std::uint32_t, prod[i].w)) << i;
+    EXPECT_EQ(__builtin_bit_cast(std::uint32_t, p.x), __builtin_bit_cast(std::uint32_t, prod[i].x)) << i;
+    EXPECT_EQ(__builtin_bit_cast(std::uint32_t, p.y), __builtin_bit_cast(std::uint32_t, prod[i].y)) << i;
+    EXPECT_EQ(__builtin_bit_cast(std::uint32_t, p.z), __builtin_bit_cast(std::uint32_t, prod[i].z)) << i;
   }
 }
 

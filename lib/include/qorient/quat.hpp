@@ -214,8 +214,8 @@ constexpr quat<T> canonical(quat<T> q) noexcept {
 }
 
 // Active rotation of v by the unit quaternion q: v + 2w (s x v) + 2 s x (s x v), s = (x, y, z).
-// Float: u = s x v, v + 2 (w u + s x u). Fixed: u rounded once per component, then v + 2 (w u + s x u) as one
-// exact sum rounded once.
+// Float: u = s x v, v + 2 (w u + s x u) (float at run time: detail::quat_rotate_v4f, the same operations in SIMD
+// lanes, bit-identical). Fixed: u rounded once per component, then v + 2 (w u + s x u) as one exact sum rounded once.
 // Domain: q unit; fixed |v| small enough that the result fits (q2_30: |v| < 2; beyond, saturates).
 // Worst error per component, unit inputs (measured): float 3.0e-7, double 6.1e-16, q2_30 2.96 LSB, q2_14 3.0 LSB,
 // q16_16 2.9 LSB.
@@ -229,6 +229,11 @@ constexpr vec3<T> rotate(quat<T> q, vec3<T> v) noexcept {
             sum_products(v.y, one, q.w, u.y, q.w, u.y, s.z, u.x, s.z, u.x, -s.x, u.z, -s.x, u.z),
             sum_products(v.z, one, q.w, u.z, q.w, u.z, s.x, u.y, s.x, u.y, -s.y, u.x, -s.y, u.x)};
   } else {
+#if defined(QORIENT_DETAIL_SIMD_HW)
+    if constexpr (std::is_same<T, float>::value) {
+      if (!__builtin_is_constant_evaluated()) return detail::quat_rotate_v4f(q, v);
+    }
+#endif
     const vec3<T> uv = cross(s, v);
     const vec3<T> uuv = cross(s, uv);
     return v + (uv * q.w + uuv) * T(2);
@@ -243,6 +248,7 @@ constexpr vec3<T> rotate_passive(quat<T> q, vec3<T> v) noexcept {
 
 // The active rotation matrix of a unit q (SEED-NOTES): to_mat3(q) * v == rotate(q, v).
 // Fixed: every entry one exact sum rounded once (0.5 LSB measured); float 1.5e-7, double 2.8e-16 per entry.
+// Float at run time: detail::quat_to_mat3_v4f, the scalar formula's operations in SIMD lanes (bit-identical).
 // Domain: unit q (a non-unit q gives a scaled, non-orthogonal matrix: normalize first).
 template <typename T>
 constexpr mat3<T> to_mat3(quat<T> q) noexcept {
@@ -259,6 +265,11 @@ constexpr mat3<T> to_mat3(quat<T> q) noexcept {
                               sum_products(y, z, y, z, w, x, w, x),                //
                               sum_products(one, one, -x, x, -x, x, -y, y, -y, y));
   } else {
+#if defined(QORIENT_DETAIL_SIMD_HW)
+    if constexpr (std::is_same<T, float>::value) {
+      if (!__builtin_is_constant_evaluated()) return detail::quat_to_mat3_v4f<mat3<T>>(q);
+    }
+#endif
     const T tx = x + x, ty = y + y, tz = z + z;
     const T twx = tx * w, twy = ty * w, twz = tz * w;
     const T txx = tx * x, txy = ty * x, txz = tz * x;
