@@ -2,9 +2,9 @@
 #pragma once
 #include <cstdint>
 namespace qorient_golden_groups {
-constexpr std::uint64_t quat_q2_30 = 0xcc214b3535661112ull;
-constexpr std::uint64_t quat_q2_14 = 0xdb0d560ef4e1a335ull;
-constexpr std::uint64_t quat_q16_16 = 0xf0475fb0cbe40e98ull;
+constexpr std::uint64_t quat_q2_30 = 0x80f1de239c35b22bull;
+constexpr std::uint64_t quat_q2_14 = 0x9c5ceea4210a087aull;
+constexpr std::uint64_t quat_q16_16 = 0x1e0fb1c60b6b8ce1ull;
 constexpr std::uint64_t euler_q2_30 = 0x368678a7a98c574cull;
 constexpr std::uint64_t euler_q2_14 = 0xc9cb87bbcb776741ull;
 constexpr std::uint64_t euler_q16_16 = 0x1f6214c180c2575bull;

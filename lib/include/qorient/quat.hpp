@@ -215,24 +215,14 @@ constexpr quat<T> canonical(quat<T> q) noexcept {
 
 // Active rotation of v by the unit quaternion q: v + 2w (s x v) + 2 s x (s x v), s = (x, y, z).
 // Float: u = s x v, v + 2 (w u + s x u) (float at run time: detail::quat_rotate_v4f, the same operations in SIMD
-// lanes, bit-identical). Fixed: q (0, v) q* as two Hamilton products of exact sums rounded once
-// (detail::quat_rotate_raw_fast) when |q|_1 and |v|_1 are below 4 and q (0, v) fits the format (every unit q with
-// |v|_1 < 2); otherwise u = s x v rounded once per component, then v + 2 (w u + s x u) as one exact sum rounded
-// once.
+// lanes, bit-identical). Fixed: u rounded once per component, then v + 2 (w u + s x u) as one exact sum rounded once.
 // Domain: q unit; fixed |v| small enough that the result fits (q2_30: |v| < 2; beyond, saturates).
-// Worst error per component, unit inputs (measured): float 3.0e-7, double 6.1e-16, q2_30 1.35 LSB, q2_14 1.32 LSB,
-// q16_16 1.32 LSB (the general formula, for the rest of the domain: 2.96 LSB).
+// Worst error per component, unit inputs (measured): float 3.0e-7, double 6.1e-16, q2_30 2.96 LSB, q2_14 3.0 LSB,
+// q16_16 2.9 LSB.
 template <typename T>
 constexpr vec3<T> rotate(quat<T> q, vec3<T> v) noexcept {
   const vec3<T> s{q.x, q.y, q.z};
   if constexpr (detail::fixed_v<T>) {
-    using S = typename detail::fixed_info<T>::storage;
-    if constexpr (sizeof(S) == 2 || sizeof(S) == 4) {
-      S x = 0, y = 0, z = 0;
-      if (detail::quat_rotate_raw_fast<S, detail::fixed_info<T>::frac>({q.w.raw(), q.x.raw(), q.y.raw(), q.z.raw()},
-                                                                       v.x.raw(), v.y.raw(), v.z.raw(), &x, &y, &z))
-        return {T::from_raw(x), T::from_raw(y), T::from_raw(z)};
-    }
     const vec3<T> u = cross(s, v);
     const T one = T(1);
     return {sum_products(v.x, one, q.w, u.x, q.w, u.x, s.y, u.z, s.y, u.z, -s.z, u.y, -s.z, u.y),

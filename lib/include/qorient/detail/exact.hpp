@@ -60,50 +60,13 @@ constexpr T sp4(T a0, T b0, T a1, T b1, T a2, T b2, T a3, T b3) noexcept {
   }
 }
 
-// The pieces of the fast fixed products: 16x16 -> 32 or 32x32 -> 64 exact products (W), the bound on the right
-// operand, and the rounding of an exact sum.
-template <typename S>
-using wide_t = std::conditional_t<sizeof(S) == 2, std::int32_t, std::int64_t>;
-template <typename S>
-constexpr wide_t<S> wide_mul(S u, S v) noexcept {
-  if constexpr (sizeof(S) == 4) {
-    return smul32(u, v);
-  } else {
-    return wide_t<S>(u) * wide_t<S>(v);
-  }
-}
-// True when sum |b_i| <= 2^n - 2 (n the storage bits): then every signed sum of four products a_i b_j with
-// |a_i| <= 2^(n-1) stays within 2^(2n-1) - 2^n, inside W with room for the rounding half. |v| rounded down to even
-// and halved (32-bit: keeps the sum of four in 32 bits), from v ^ (v >> sign) (|v| or |v| - 1) without a branch
-// or a negative shift: sum |b_i| <= 2 * (sum of halves) + 8 (32-bit; + 4 for 16-bit).
-template <typename S>
-constexpr bool l1_small(S b0, S b1, S b2, S b3) noexcept {
-  using U = std::uint32_t;
-  auto half_abs = [](S v) constexpr noexcept -> U {
-    const U u = static_cast<U>(static_cast<std::uint32_t>(v));
-    const U m = U(0) - U(v < 0);  // all ones when negative
-    return (u ^ m) >> (sizeof(S) == 4 ? 1 : 0);
-  };
-  constexpr U limit = sizeof(S) == 4 ? (U(1) << 31) - 5 : (U(1) << 16) - 6;
-  return half_abs(b0) + half_abs(b1) + half_abs(b2) + half_abs(b3) <= limit;
-}
-// round(s / 2^F), ties away from zero, saturated to S: with u = s - [s < 0] + 2^(F-1) + 2^(F+n-1) (mod 2^(2n)),
-// the rounded value fits S exactly when u < 2^(F+n), and is then (u >> F) - 2^(n-1). |s| + 2^(F-1) must fit W.
-template <typename S, unsigned F>
-constexpr S narrow_sum(wide_t<S> s) noexcept {
-  using W = wide_t<S>;
-  using UW = std::make_unsigned_t<W>;
-  constexpr unsigned n = 8 * sizeof(S);
-  const UW u = static_cast<UW>(s) - UW(s < 0) + ((UW(1) << (F - 1)) | (UW(1) << (F + n - 1)));
-  if ((u >> (F + n)) != 0) return s < 0 ? std::numeric_limits<S>::lowest() : std::numeric_limits<S>::max();
-  return static_cast<S>(static_cast<W>(u >> F) - (W(1) << (n - 1)));
-}
-
 // The four raw sums of the fixed Hamilton product a * b, each the exact sum of its four products rounded once
 // (ties away from zero) and saturated — the same bits as sum_products, computed without its per-product overflow
-// bookkeeping when the right operand is small enough for the plain sums to be exact (l1_small: every b with
-// sum |b_i| < 4 in q2_x formats, all unit quaternions). Returns false otherwise (the caller then takes
-// sum_products).
+// bookkeeping when the right operand is small enough for the plain sums to be exact: with |a_i| <= 2^(n-1) (n the
+// storage bits) the sums are bounded by 2^(n-1) * sum |b_i|, so sum |b_i| < 2^n - 1 keeps them inside the n-bit
+// (16-bit storage: 32-bit sums) or 2n-bit (32-bit storage: 64-bit sums) range with room for the rounding half.
+// That holds for every b with sum |b_i| < 4 in q2_x formats: all unit quaternions. Returns false otherwise (the
+// caller then takes sum_products).
 template <typename S>
 struct quat_raw {
   S w, x, y, z;
@@ -112,41 +75,39 @@ template <typename S, unsigned F>
 constexpr bool quat_mul_raw_fast(quat_raw<S> a, quat_raw<S> b, quat_raw<S>* out) noexcept {
   static_assert(std::is_signed<S>::value && (sizeof(S) == 2 || sizeof(S) == 4) && F >= 1 && F < 8 * sizeof(S),
                 "16- or 32-bit storage");
-  if (__builtin_expect(!l1_small<S>(b.w, b.x, b.y, b.z), 0)) return false;
-  auto m = [](S u, S v) constexpr noexcept { return wide_mul<S>(u, v); };
-  out->w = narrow_sum<S, F>(m(a.w, b.w) - (m(a.x, b.x) + m(a.y, b.y) + m(a.z, b.z)));
-  out->x = narrow_sum<S, F>((m(a.w, b.x) + m(a.x, b.w) + m(a.y, b.z)) - m(a.z, b.y));
-  out->y = narrow_sum<S, F>((m(a.w, b.y) + m(a.y, b.w) + m(a.z, b.x)) - m(a.x, b.z));
-  out->z = narrow_sum<S, F>((m(a.w, b.z) + m(a.x, b.y) + m(a.z, b.w)) - m(a.y, b.x));
-  return true;
-}
-
-// rotate(q, v) for fixed point as the sandwich q (0, v) q*: two Hamilton products, each component an exact sum
-// rounded once (<= 0.5 LSB each; the first product's error reaches the result scaled by |q|: <= 1.5 LSB per
-// component for unit q), no cross products rounded on the way. Plain sums as quat_mul_raw_fast: false (nothing
-// written) unless |v|_1 and |q|_1 are below 4 (l1_small) and q (0, v) fits the format; the caller then takes the
-// general formula.
-template <typename S, unsigned F>
-constexpr bool quat_rotate_raw_fast(quat_raw<S> q, S vx, S vy, S vz, S* ox, S* oy, S* oz) noexcept {
-  static_assert(std::is_signed<S>::value && (sizeof(S) == 2 || sizeof(S) == 4) && F >= 1 && F < 8 * sizeof(S),
-                "16- or 32-bit storage");
-  if (__builtin_expect(!(l1_small<S>(S(0), vx, vy, vz) && l1_small<S>(q.w, q.x, q.y, q.z)), 0)) return false;
-  auto m = [](S u, S v) constexpr noexcept { return wide_mul<S>(u, v); };
-  // p = q (0, v)
-  const S pw = narrow_sum<S, F>(-(m(q.x, vx) + m(q.y, vy) + m(q.z, vz)));
-  const S px = narrow_sum<S, F>((m(q.w, vx) + m(q.y, vz)) - m(q.z, vy));
-  const S py = narrow_sum<S, F>((m(q.w, vy) + m(q.z, vx)) - m(q.x, vz));
-  const S pz = narrow_sum<S, F>((m(q.w, vz) + m(q.x, vy)) - m(q.y, vx));
-  // |v| up to 2 fits the formats with two integer bits, but q (0, v) can leave them (components up to |q|_inf
-  // |v|_1): a clamped p goes to the caller's formula instead.
-  auto edge = [](S t) constexpr noexcept {
-    return t == std::numeric_limits<S>::max() || t == std::numeric_limits<S>::lowest();
+  using W = std::conditional_t<sizeof(S) == 2, std::int32_t, std::int64_t>;
+  using U = std::uint32_t;
+  // |v| rounded down to even, halved (32-bit: keeps the sum of four in 32 bits), from v ^ (v >> sign) (|v| or
+  // |v| - 1) without a branch or a negative shift.
+  auto half_abs = [](S v) constexpr noexcept -> U {
+    const U u = static_cast<U>(static_cast<std::uint32_t>(v));
+    const U m = U(0) - U(v < 0);  // all ones when negative
+    return (u ^ m) >> (sizeof(S) == 4 ? 1 : 0);
   };
-  if (__builtin_expect(edge(pw) | edge(px) | edge(py) | edge(pz), 0)) return false;
-  // p q* (the vector part), q* = (w, -x, -y, -z)
-  *ox = narrow_sum<S, F>((m(px, q.w) + m(pz, q.y)) - (m(pw, q.x) + m(py, q.z)));
-  *oy = narrow_sum<S, F>((m(py, q.w) + m(px, q.z)) - (m(pw, q.y) + m(pz, q.x)));
-  *oz = narrow_sum<S, F>((m(pz, q.w) + m(py, q.x)) - (m(pw, q.z) + m(px, q.y)));
+  // sum |b_i| <= 2 * (sum of halves) + 8 (32-bit; + 4 for 16-bit); the bound below keeps it <= 2^n - 2.
+  constexpr U limit = sizeof(S) == 4 ? (U(1) << 31) - 5 : (U(1) << 16) - 6;
+  const U l1 = half_abs(b.w) + half_abs(b.x) + half_abs(b.y) + half_abs(b.z);
+  if (__builtin_expect(l1 > limit, 0)) return false;
+  using UW = std::make_unsigned_t<W>;
+  constexpr unsigned n = 8 * sizeof(S);
+  // round(s / 2^F), ties away from zero, saturated: with u = s - [s < 0] + 2^(F-1) + 2^(F+n-1) (mod 2^(2n)), the
+  // rounded value fits S exactly when u < 2^(F+n), and is then (u >> F) - 2^(n-1).
+  auto narrow = [](W s) constexpr noexcept -> S {
+    const UW u = static_cast<UW>(s) - UW(s < 0) + ((UW(1) << (F - 1)) | (UW(1) << (F + n - 1)));
+    if ((u >> (F + n)) != 0) return s < 0 ? std::numeric_limits<S>::lowest() : std::numeric_limits<S>::max();
+    return static_cast<S>(static_cast<W>(u >> F) - (W(1) << (n - 1)));
+  };
+  auto m = [](S u, S v) constexpr noexcept -> W {  // exact: 16x16 -> 32 or 32x32 -> 64
+    if constexpr (sizeof(S) == 4) {
+      return smul32(u, v);
+    } else {
+      return W(u) * W(v);
+    }
+  };
+  out->w = narrow(m(a.w, b.w) - (m(a.x, b.x) + m(a.y, b.y) + m(a.z, b.z)));
+  out->x = narrow((m(a.w, b.x) + m(a.x, b.w) + m(a.y, b.z)) - m(a.z, b.y));
+  out->y = narrow((m(a.w, b.y) + m(a.y, b.w) + m(a.z, b.x)) - m(a.x, b.z));
+  out->z = narrow((m(a.w, b.z) + m(a.x, b.y) + m(a.z, b.w)) - m(a.y, b.x));
   return true;
 }
 
