@@ -79,7 +79,7 @@ constexpr sin_cos<T> arc_sincos_fixed(T nh, T ng, T t) noexcept {
   const u64 hi = p.hi + (lo < p.lo ? 1u : 0u);
   const u64 a = (hi << (64 - sh)) | (lo >> sh);  // fits: |2 t phi| 2^40 <= pi 2^(int_bits + 40) < 2^63
   constexpr u64 pi40 = 3454217652358ull, two_pi40 = 6908435304715ull;
-  i64 r = static_cast<i64>(a % two_pi40);
+  i64 r = static_cast<i64>(a <= pi40 ? a : a % two_pi40);  // t in [0, 1]: no reduction (no 64-bit division)
   if (r > static_cast<i64>(pi40)) r -= static_cast<i64>(two_pi40);
   if (t.raw() < 0) r = -r;
   using A30 = fixed<std::int32_t, std::int64_t, 30>;
