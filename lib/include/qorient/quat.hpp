@@ -48,9 +48,11 @@ struct quat {
 
   constexpr vec3<T> vec() const noexcept { return {x, y, z}; }
 
-  // Hamilton product: (w1 w2 - s1.s2, w1 s2 + w2 s1 + s1 x s2). Fixed: each component one exact 64-bit sum rounded
-  // once, saturating. Float/double: the grouping below (the SIMD scheme of detail::quat_mul_v4f, used for float at
-  // run time). Worst error for unit inputs: float 1.1e-7, double 2.1e-16, fixed 0.5 LSB (measured).
+  // Hamilton product: (w1 w2 - s1.s2, w1 s2 + w2 s1 + s1 x s2). Fixed: each component the exact sum of its four
+  // products rounded once (ties away from zero), saturating, for every input: plain 64-bit sums (32-bit for 16-bit
+  // storage) when |b|_1 < 4 (detail::quat_mul_raw_fast: every unit b), sum_products beyond. Float/double: the
+  // grouping below (the SIMD scheme of detail::quat_mul_v4f, used for float at run time). Worst error for unit
+  // inputs: float 1.1e-7, double 2.1e-16, fixed 0.5 LSB (measured).
   friend constexpr quat operator*(quat a, quat b) noexcept {
     if constexpr (detail::fixed_v<T>) {
       using S = typename detail::fixed_info<T>::storage;
