@@ -1,5 +1,6 @@
 # Worst stack depth of each function in a GCC -fcallgraph-info=su graph (.ci files): its own frame plus the
-# deepest callee chain. Functions without a size (libgcc helpers: "<built-in>") count LIBGCC bytes (-v LIBGCC=N).
+# deepest callee chain. Functions without a size (libgcc helpers: "<built-in>") count their measured stack from
+# -v LIBFRAMES=file ("name bytes", libgcc-frames.sh), else LIBGCC bytes (-v LIBGCC=N).
 # Prints "depth<TAB>label" for each node whose title matches -v ROOTS=regex. Recursion is reported as an error.
 function depth(n,   i, c, d, best) {
   if (n in memo) return memo[n]
@@ -12,8 +13,12 @@ function depth(n,   i, c, d, best) {
     if (d > best) best = d
   }
   delete onstack[n]
-  memo[n] = (n in frame ? frame[n] : LIBGCC) + best
+  memo[n] = (n in frame ? frame[n] : (n in libframe ? libframe[n] : LIBGCC)) + best
   return memo[n]
+}
+BEGIN {
+  # Measured stack of libgcc helpers (libgcc-frames.sh: "name bytes"); others count LIBGCC bytes.
+  if (LIBFRAMES != "") while ((getline line < LIBFRAMES) > 0) { split(line, kv, " "); libframe[kv[1]] = kv[2] + 0 }
 }
 /^node:/ {
   t = $0; sub(/.*title: "/, "", t); sub(/".*/, "", t)

@@ -215,6 +215,22 @@ constexpr quat<T> canonical(quat<T> q) noexcept {
   return flip ? -q : q;
 }
 
+namespace detail {
+// One component of the fixed rotate: v + 2 (w u + sa ub - sb uc) as one exact sum rounded once. Out of line on
+// ARMv6-M (Cortex-M0/M0+), where the 64-bit sums of the three components would otherwise share one large stack
+// frame; inline elsewhere (the same operations either way).
+#if defined(__ARM_ARCH_6M__) && (defined(__GNUC__) || defined(__clang__))
+#define QORIENT_DETAIL_M0_OUTLINE __attribute__((noinline))
+#else
+#define QORIENT_DETAIL_M0_OUTLINE QORIENT_DETAIL_INLINE
+#endif
+template <typename T>
+QORIENT_DETAIL_M0_OUTLINE constexpr T rotate_component(T v, T w, T u, T sa, T ub, T sb, T uc) noexcept {
+  const T one = T(1);
+  return sum_products(v, one, w, u, w, u, sa, ub, sa, ub, -sb, uc, -sb, uc);
+}
+}  // namespace detail
+
 // Active rotation of v by the unit quaternion q: v + 2w (s x v) + 2 s x (s x v), s = (x, y, z).
 // Float: u = s x v, v + 2 (w u + s x u) (float at run time: detail::quat_rotate_v4f, the same operations in SIMD
 // lanes, bit-identical). Fixed: u rounded once per component, then v + 2 (w u + s x u) as one exact sum rounded once.
@@ -226,10 +242,9 @@ constexpr vec3<T> rotate(quat<T> q, vec3<T> v) noexcept {
   const vec3<T> s{q.x, q.y, q.z};
   if constexpr (detail::fixed_v<T>) {
     const vec3<T> u = cross(s, v);
-    const T one = T(1);
-    return {sum_products(v.x, one, q.w, u.x, q.w, u.x, s.y, u.z, s.y, u.z, -s.z, u.y, -s.z, u.y),
-            sum_products(v.y, one, q.w, u.y, q.w, u.y, s.z, u.x, s.z, u.x, -s.x, u.z, -s.x, u.z),
-            sum_products(v.z, one, q.w, u.z, q.w, u.z, s.x, u.y, s.x, u.y, -s.y, u.x, -s.y, u.x)};
+    return {detail::rotate_component(v.x, q.w, u.x, s.y, u.z, s.z, u.y),
+            detail::rotate_component(v.y, q.w, u.y, s.z, u.x, s.x, u.z),
+            detail::rotate_component(v.z, q.w, u.z, s.x, u.y, s.y, u.x)};
   } else {
 #if defined(QORIENT_DETAIL_SIMD_HW)
     if constexpr (std::is_same<T, float>::value) {
