@@ -140,15 +140,10 @@ struct arcball_options {
   arcball_constraint<T> constraint = {};
 };
 
-// Forced inlining of the per-update kernels into arcball::drag, and the general drag kept out of line (GCC and
-// Clang; hints elsewhere).
-#if defined(__GNUC__) || defined(__clang__)
-#define QORIENT_DETAIL_ARC_HOT __attribute__((always_inline)) inline
-#define QORIENT_DETAIL_ARC_COLD __attribute__((noinline))
-#else
-#define QORIENT_DETAIL_ARC_HOT inline
-#define QORIENT_DETAIL_ARC_COLD
-#endif
+// Forced inlining of the per-update kernels into arcball::drag (QORIENT_DETAIL_ARC_HOT), and the general drag
+// kept out of line (QORIENT_DETAIL_ARC_COLD): the library's inlining macros (detail/math_fixed.hpp).
+#define QORIENT_DETAIL_ARC_HOT QORIENT_DETAIL_INLINE
+#define QORIENT_DETAIL_ARC_COLD QORIENT_DETAIL_NOINLINE
 // drag_fast: inline into drag, except on ARMv6-M (Cortex-M0/M0+), where its 64-bit arithmetic needs a large frame
 // that would otherwise lie under every general-path call of drag (the call costs ~1% of an update there).
 // There drag also sends the points outside the round region to the general path (the same results), so that the

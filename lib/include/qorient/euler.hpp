@@ -72,6 +72,26 @@ constexpr euler_axes axes_of(euler_sequence s) noexcept {
   }
 }
 
+// The axes to_euler works on: extrinsic order (intrinsic (i, j, k) == extrinsic (k, j, i) with first and third
+// swapped), k the third distinct axis for proper sequences, and the parity of (i, j, k) (even: a cyclic order of
+// x, y, z).
+struct extraction_axes {
+  euler_axes ax;
+  bool intrinsic, proper, even;
+};
+constexpr extraction_axes extraction_axes_of(euler_sequence seq, euler_frame frame) noexcept {
+  extraction_axes r{axes_of(seq), frame == euler_frame::intrinsic, false, false};
+  if (r.intrinsic) {
+    const unsigned t = r.ax.i;
+    r.ax.i = r.ax.k;
+    r.ax.k = t;
+  }
+  r.proper = r.ax.i == r.ax.k;
+  if (r.proper) r.ax.k = 3 - r.ax.i - r.ax.j;
+  r.even = r.ax.j == (r.ax.i + 1) % 3;
+  return r;
+}
+
 template <typename T>
 constexpr T component(const quat<T>& q, unsigned axis) noexcept {
   return axis == 0 ? q.x : axis == 1 ? q.y : q.z;
@@ -111,17 +131,9 @@ namespace detail {
 template <typename T>
 constexpr euler_decomposition<T> to_euler_in(quat<T> q, euler_sequence seq, euler_frame frame) noexcept {
   using A = angle_t<T>;
-  detail::euler_axes ax = detail::axes_of(seq);
-  const bool intrinsic = frame == euler_frame::intrinsic;
-  if (intrinsic) {  // intrinsic (i, j, k) == extrinsic (k, j, i) with first and third swapped
-    const unsigned t = ax.i;
-    ax.i = ax.k;
-    ax.k = t;
-  }
-  const bool proper = ax.i == ax.k;
-  if (proper) ax.k = 3 - ax.i - ax.j;
-  // Parity of (i, j, k): +1 for a cyclic order of x, y, z.
-  const bool even = (ax.j == (ax.i + 1) % 3);
+  const detail::extraction_axes e = detail::extraction_axes_of(seq, frame);
+  const detail::euler_axes ax = e.ax;
+  const bool intrinsic = e.intrinsic, proper = e.proper, even = e.even;
   if constexpr (!fixed_v<T>) {
     // Far from unit length the sums of squares in hypot_n would under- or overflow: rescale (angles do not depend
     // on the scale; the division rounds each component once, ~1 ULP of the angles).
@@ -204,16 +216,9 @@ constexpr double atan2_for_float(double y, double x) noexcept {
 // Float to_euler from the components of any nonzero multiple of the quaternion, in double.
 constexpr euler_decomposition<float> to_euler_wide(const quat<double>& q, euler_sequence seq,
                                                    euler_frame frame) noexcept {
-  euler_axes ax = axes_of(seq);
-  const bool intrinsic = frame == euler_frame::intrinsic;
-  if (intrinsic) {
-    const unsigned t = ax.i;
-    ax.i = ax.k;
-    ax.k = t;
-  }
-  const bool proper = ax.i == ax.k;
-  if (proper) ax.k = 3 - ax.i - ax.j;
-  const bool even = (ax.j == (ax.i + 1) % 3);
+  const extraction_axes e = extraction_axes_of(seq, frame);
+  const euler_axes ax = e.ax;
+  const bool intrinsic = e.intrinsic, proper = e.proper, even = e.even;
   const double qi = component(q, ax.i), qj = component(q, ax.j);
   const double qk = even ? component(q, ax.k) : -component(q, ax.k);
   double a = proper ? q.w : q.w - qj;

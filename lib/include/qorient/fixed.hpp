@@ -63,10 +63,6 @@ constexpr std::uint64_t umul32(std::uint32_t a, std::uint32_t b) noexcept {
 #endif
 }
 
-// a * b, 32x32 -> 64 bits signed: one SMULL / IMUL (ARMv6-M: libgcc's __aeabi_lmul, which measured shorter there
-// than an inline umul32 with sign corrections, GCC running out of low registers around it).
-constexpr std::int64_t smul32(std::int32_t a, std::int32_t b) noexcept { return static_cast<std::int64_t>(a) * b; }
-
 // |x| as the unsigned type of the same width (well defined for lowest()).
 template <typename I>
 constexpr std::make_unsigned_t<I> uabs(I x) noexcept {
@@ -153,13 +149,8 @@ class fixed {
   }
   // Product rounded to nearest once, saturated. Worst error 0.5 LSB (exact rounding of the exact product).
   friend constexpr fixed operator*(fixed a, fixed b) noexcept {
-    if constexpr (sizeof(Storage) == 4 && sizeof(Intermediate) == 8) {
-      return from_raw(detail::saturate<Storage>(detail::round_shift(
-          static_cast<Intermediate>(detail::smul32(a.raw_, b.raw_)), FracBits)));
-    } else {
-      return from_raw(
-          detail::saturate<Storage>(detail::round_shift(Intermediate(a.raw_) * Intermediate(b.raw_), FracBits)));
-    }
+    return from_raw(
+        detail::saturate<Storage>(detail::round_shift(Intermediate(a.raw_) * Intermediate(b.raw_), FracBits)));
   }
   // Quotient rounded to nearest (<= 0.5 LSB), saturated; see the header comment for division by zero.
   friend constexpr fixed operator/(fixed a, fixed b) noexcept {

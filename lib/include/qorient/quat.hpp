@@ -103,13 +103,7 @@ template <typename T>
       return narrow_wide_sum<T, F>(u64(p0) + u64(p1) + u64(p2) + u64(p3), top, 4);
     }
   };
-  auto p = [](T u, T v) constexpr noexcept -> i64 {
-    if constexpr (sizeof(S) == 4) {
-      return smul32(u.raw(), v.raw());
-    } else {
-      return i64(u.raw()) * i64(v.raw());
-    }
-  };
+  auto p = [](T u, T v) constexpr noexcept { return i64(u.raw()) * i64(v.raw()); };
   return {sum4(p(a.w, b.w), -p(a.x, b.x), -p(a.y, b.y), -p(a.z, b.z)),
           sum4(p(a.w, b.x), p(a.x, b.w), p(a.y, b.z), -p(a.z, b.y)),
           sum4(p(a.w, b.y), -p(a.x, b.z), p(a.y, b.w), p(a.z, b.x)),
@@ -219,8 +213,8 @@ namespace detail {
 // One component of the fixed rotate: v + 2 (w u + sa ub - sb uc) as one exact sum rounded once. Out of line on
 // ARMv6-M (Cortex-M0/M0+), where the 64-bit sums of the three components would otherwise share one large stack
 // frame; inline elsewhere (the same operations either way).
-#if defined(__ARM_ARCH_6M__) && (defined(__GNUC__) || defined(__clang__))
-#define QORIENT_DETAIL_M0_OUTLINE __attribute__((noinline))
+#if defined(__ARM_ARCH_6M__)
+#define QORIENT_DETAIL_M0_OUTLINE QORIENT_DETAIL_NOINLINE
 #else
 #define QORIENT_DETAIL_M0_OUTLINE QORIENT_DETAIL_INLINE
 #endif

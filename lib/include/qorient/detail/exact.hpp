@@ -97,13 +97,7 @@ constexpr bool quat_mul_raw_fast(quat_raw<S> a, quat_raw<S> b, quat_raw<S>* out)
     if ((u >> (F + n)) != 0) return s < 0 ? std::numeric_limits<S>::lowest() : std::numeric_limits<S>::max();
     return static_cast<S>(static_cast<W>(u >> F) - (W(1) << (n - 1)));
   };
-  auto m = [](S u, S v) constexpr noexcept -> W {  // exact: 16x16 -> 32 or 32x32 -> 64
-    if constexpr (sizeof(S) == 4) {
-      return smul32(u, v);
-    } else {
-      return W(u) * W(v);
-    }
-  };
+  auto m = [](S u, S v) constexpr noexcept { return W(u) * W(v); };  // exact: 16x16 -> 32 or 32x32 -> 64
   out->w = narrow(m(a.w, b.w) - (m(a.x, b.x) + m(a.y, b.y) + m(a.z, b.z)));
   out->x = narrow((m(a.w, b.x) + m(a.x, b.w) + m(a.y, b.z)) - m(a.z, b.y));
   out->y = narrow((m(a.w, b.y) + m(a.y, b.w) + m(a.z, b.x)) - m(a.x, b.z));

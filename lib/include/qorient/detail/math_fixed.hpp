@@ -14,12 +14,14 @@
 #include <qorient/fixed.hpp>
 #include <qorient/scalar.hpp>
 
-// Forced inlining and unrolling (GCC and Clang; nothing elsewhere).
+// Forced inlining, kept out of line, and unrolling (GCC and Clang; hints or nothing elsewhere).
 #if defined(__GNUC__) || defined(__clang__)
 #define QORIENT_DETAIL_INLINE __attribute__((always_inline)) inline
+#define QORIENT_DETAIL_NOINLINE __attribute__((noinline))
 #define QORIENT_DETAIL_UNROLL _Pragma("GCC unroll 4")
 #else
 #define QORIENT_DETAIL_INLINE inline
+#define QORIENT_DETAIL_NOINLINE
 #define QORIENT_DETAIL_UNROLL
 #endif
 
@@ -526,7 +528,7 @@ constexpr void accumulate_wide(u64&, std::int32_t&) noexcept {}
 template <typename S, typename I, unsigned F, typename... Rest>
 constexpr void accumulate_wide(u64& acc, std::int32_t& top, fixed<S, I, F> a, fixed<S, I, F> b,
                                Rest... rest) noexcept {
-  const i64 p = smul32(a.raw(), b.raw());
+  const i64 p = static_cast<i64>(a.raw()) * static_cast<i64>(b.raw());
   acc += static_cast<u64>(p);
   top += static_cast<std::int32_t>(floor_shift(p, 56));  // in [-64, 64]
   accumulate_wide<S, I, F>(acc, top, rest...);
