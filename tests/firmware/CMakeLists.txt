@@ -27,9 +27,9 @@ if(NOT QORIENT_FIRMWARE)
   if(QORIENT_ARM_CXX)
     add_test(NAME fw_size_table COMMAND ${fw_dir}/size-table.sh ${PROJECT_SOURCE_DIR} ${QORIENT_ARM_CXX})
     set_tests_properties(fw_size_table PROPERTIES LABELS "firmware;freestanding" TIMEOUT 600)
-    # The 512-byte stack promise on M0+ is not met yet (docs/firmware.md: the arcball begin chain needs ~1 KiB at
-    # -Os): the check is registered but disabled until the stack work of the firmware issue lands, so CTest lists
-    # it as not run instead of hiding it. Run it by hand: tests/firmware/stack-table.sh .
+    # The 512-byte stack promise on M0+ is not met yet by polar and interpolate_affine (docs/firmware.md): the
+    # check is registered but disabled until it is, so CTest lists it as not run instead of hiding it. Run it by
+    # hand: tests/firmware/stack-table.sh .
     add_test(NAME fw_stack_table COMMAND ${fw_dir}/stack-table.sh ${PROJECT_SOURCE_DIR} ${QORIENT_ARM_CXX})
     set_tests_properties(fw_stack_table PROPERTIES LABELS "firmware;freestanding" TIMEOUT 600 DISABLED TRUE)
   endif()

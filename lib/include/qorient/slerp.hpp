@@ -89,34 +89,74 @@ constexpr sin_cos<T> arc_sincos_fixed(T nh, T ng, T t) noexcept {
   return sincos_as<T>(A29::from_raw(static_cast<std::int32_t>(round_shift(r, 11))));
 }
 
-// The arc from unit a towards unit b (not hemisphere-aligned here), at t.
+// The stages of slerp_arc. Out of line on ARMv6-M (Cortex-M0/M0+), so that the 64-bit temporaries of the norms,
+// the angle and the normalisation do not share one stack frame there (the fixed slerp needed 636 bytes of stack at
+// -O2, now 432); the compiler's choice elsewhere (the same operations either way).
+#if defined(__ARM_ARCH_6M__)
+#define QORIENT_DETAIL_SLERP_STAGE QORIENT_DETAIL_NOINLINE
+#else
+#define QORIENT_DETAIL_SLERP_STAGE
+#endif
 template <typename T>
-constexpr quat<T> slerp_arc(quat<T> a, quat<T> b, T t) noexcept {
+struct arc_halves {
+  quat<T> h, g;  // (a - b) / 2 and (a + b) / 2: |h| = sin(phi), |g| = cos(phi)
+  T nh, ng;
+};
+template <typename T>
+QORIENT_DETAIL_SLERP_STAGE constexpr arc_halves<T> arc_halves_of(const quat<T>& a, const quat<T>& b) noexcept {
   const T half = scalar_traits<T>::from(0.5);
-  const quat<T> h{sp2(a.w, half, -b.w, half), sp2(a.x, half, -b.x, half), sp2(a.y, half, -b.y, half),
-                  sp2(a.z, half, -b.z, half)};
-  const quat<T> g{sp2(a.w, half, b.w, half), sp2(a.x, half, b.x, half), sp2(a.y, half, b.y, half),
-                  sp2(a.z, half, b.z, half)};
-  const T nh = norm(h), ng = norm(g);
-  sin_cos<T> sc{};
-  if constexpr (fixed_v<T>) {
-    sc = arc_sincos_fixed(nh, ng, t);
-  } else {
-    sc = sincos(T(2) * t * atan2(nh, ng));
-  }
+  arc_halves<T> s{{sp2(a.w, half, -b.w, half), sp2(a.x, half, -b.x, half), sp2(a.y, half, -b.y, half),
+                   sp2(a.z, half, -b.z, half)},
+                  {sp2(a.w, half, b.w, half), sp2(a.x, half, b.x, half), sp2(a.y, half, b.y, half),
+                   sp2(a.z, half, b.z, half)},
+                  T(0),
+                  T(0)};
+  s.nh = norm(s.h);
+  s.ng = norm(s.g);
+  return s;
+}
+// The tangent at a towards b, |h|^2 g - |g|^2 h (length |h| |g| for unit a, b).
+template <typename T>
+QORIENT_DETAIL_SLERP_STAGE constexpr quat<T> arc_direction(const arc_halves<T>& s) noexcept {
+  const quat<T>& h = s.h;
+  const quat<T>& g = s.g;
   const T hh = squared_norm(h), gg = squared_norm(g);
-  const quat<T> u{sp2(hh, g.w, -gg, h.w), sp2(hh, g.x, -gg, h.x), sp2(hh, g.y, -gg, h.y), sp2(hh, g.z, -gg, h.z)};
+  return {sp2(hh, g.w, -gg, h.w), sp2(hh, g.x, -gg, h.x), sp2(hh, g.y, -gg, h.y), sp2(hh, g.z, -gg, h.z)};
+}
+// The unit tangent: u normalised; exactly opposite ends (u = 0): (-x, w, -z, y) of a.
+template <typename T>
+constexpr quat<T> arc_tangent(const quat<T>& u, const arc_halves<T>& s, const quat<T>& a) noexcept {
   quat<T> e{T(0), T(0), T(0), T(0)};
   if constexpr (fixed_v<T>) {
     const result<quat<T>> n = normalize(u);  // exact scaling of the raw integers: accurate even for tiny u
     if (n.ok()) e = n.value;
   } else {
-    const T den = nh * ng;  // |u| for unit a, b
+    const T den = s.nh * s.ng;  // |u| for unit a, b
     if (den > T(0)) e = u * (T(1) / den);
   }
-  if (e == quat<T>{T(0), T(0), T(0), T(0)} && ng < nh) e = {-a.x, a.w, -a.z, a.y};  // exactly opposite: any tangent
+  if (e == quat<T>{T(0), T(0), T(0), T(0)} && s.ng < s.nh) e = {-a.x, a.w, -a.z, a.y};  // any tangent
+  return e;
+}
+
+// cos a + sin e, each component one exact sum rounded once.
+template <typename T>
+QORIENT_DETAIL_SLERP_STAGE constexpr quat<T> arc_point(const sin_cos<T>& sc, const quat<T>& a, const quat<T>& e) noexcept {
   return {sp2(sc.cos, a.w, sc.sin, e.w), sp2(sc.cos, a.x, sc.sin, e.x), sp2(sc.cos, a.y, sc.sin, e.y),
           sp2(sc.cos, a.z, sc.sin, e.z)};
+}
+
+// The arc from unit a towards unit b (not hemisphere-aligned here), at t.
+template <typename T>
+constexpr quat<T> slerp_arc(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  const arc_halves<T> s = arc_halves_of(a, b);
+  sin_cos<T> sc{};
+  if constexpr (fixed_v<T>) {
+    sc = arc_sincos_fixed(s.nh, s.ng, t);
+  } else {
+    sc = sincos(T(2) * t * atan2(s.nh, s.ng));
+  }
+  const quat<T> u = arc_direction(s);
+  return arc_point(sc, a, arc_tangent(u, s, a));
 }
 
 template <typename T>
@@ -349,16 +389,23 @@ constexpr quat<float> slerp_float(quat<float> qa, quat<float> qb, float t, bool 
   return slerp_float_general(qa, qb, t, shortest);
 }
 
+// Both ends normalised (zero: identity), the second flipped onto the requested arc (a stage: see arc_halves_of).
+template <typename T>
+QORIENT_DETAIL_SLERP_STAGE constexpr void slerp_ends(quat<T> (&q)[2], bool shortest) noexcept {
+  q[0] = unit_or_identity(q[0]);
+  q[1] = unit_or_identity(q[1]);
+  if ((dot(q[0], q[1]) < T(0)) == shortest) q[1] = -q[1];
+}
+
 template <typename T>
 constexpr quat<T> slerp_impl(quat<T> a, quat<T> b, T t, bool shortest) noexcept {
   if constexpr (std::is_same<T, float>::value) {
     return slerp_float(a, b, t, shortest);
   } else {
     if (!isfinite(t)) t = T(0);  // defined result for NaN / inf: a
-    const quat<T> ua = unit_or_identity(a);
-    quat<T> ub = unit_or_identity(b);
-    if ((dot(ua, ub) < T(0)) == shortest) ub = -ub;
-    return slerp_arc<T>(ua, ub, t);
+    quat<T> ends[2] = {a, b};
+    slerp_ends(ends, shortest);
+    return slerp_arc<T>(ends[0], ends[1], t);
   }
 }
 

@@ -259,6 +259,14 @@ inline constexpr double atan_tab_lo[9] = {0.0,
                                           -0x1.8c34d25aadef6p-56,
                                           0x1.1a62633145c07p-55};
 
+#if defined(__GNUC__) || defined(__clang__)
+#define QORIENT_DETAIL_FLT_INLINE __attribute__((always_inline))
+#define QORIENT_DETAIL_FLT_NOINLINE __attribute__((noinline))
+#else
+#define QORIENT_DETAIL_FLT_INLINE
+#define QORIENT_DETAIL_FLT_NOINLINE
+#endif
+
 // Bits of 2/pi, 32 per word, most significant first (1344 bits; enough for every finite double).
 inline constexpr std::uint32_t two_over_pi_bits[42] = {
     0xA2F9836Eu, 0x4E441529u, 0xFC2757D1u, 0xF534DDC0u, 0xDB629599u, 0x3C439041u, 0xFE5163ABu, 0xDEBBC561u,
@@ -306,21 +314,28 @@ constexpr reduced reduce_large(double x) noexcept {
   const std::uint64_t m = (b & 0xfffffffffffffull) | 0x10000000000000ull;
   const int s = e - 1075;  // |x| = m * 2^s
   const int k0 = s >= 34 ? (s - 2) / 32 : 0;  // words before k0 contribute multiples of 4
-  std::uint32_t p[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};  // little-endian limbs of m * B
+  // Little-endian limbs of m * B, B = the 7 limbs of 2/pi from k0: the rows ml * B and mh * B (each limb product
+  // plus its carry fits 64 bits) summed limb by limb as they are made, so that each limb is written once, in order
+  // (a braced list is evaluated left to right): no zeroed array, no memset call and its stack on Cortex-M0+.
   const std::uint64_t ml = m & 0xffffffffu, mh = m >> 32;
-  for (int i = 0; i < 7; ++i) {
-    const std::uint64_t bi = two_over_pi_bits[k0 + 6 - i];
-    std::uint64_t t = p[i] + bi * ml;
-    p[i] = static_cast<std::uint32_t>(t);
-    t = p[i + 1] + bi * mh + (t >> 32);
-    p[i + 1] = static_cast<std::uint32_t>(t);
-    std::uint64_t carry = t >> 32;
-    for (int j = i + 2; j < 9 && carry != 0u; ++j) {
-      t = p[j] + carry;
-      p[j] = static_cast<std::uint32_t>(t);
-      carry = t >> 32;
+  std::uint64_t c1 = 0, c2 = 0, c3 = 0, prev2 = 0;  // row carries, the sum's carry, row 2's previous limb
+  int i = 0;
+  auto limb = [&]() constexpr noexcept QORIENT_DETAIL_FLT_INLINE {
+    std::uint64_t t1 = c1, t2 = 0;
+    if (i < 7) {
+      const std::uint64_t bi = two_over_pi_bits[k0 + 6 - i];
+      t1 += bi * ml;
+      t2 = bi * mh + c2;
     }
-  }
+    const std::uint64_t t3 = (t1 & 0xffffffffu) + prev2 + c3;
+    c1 = t1 >> 32;
+    c3 = t3 >> 32;
+    prev2 = i < 7 ? t2 & 0xffffffffu : c2;  // limbs 7 and 8: row 2's last limb, then its carry
+    c2 = i < 7 ? t2 >> 32 : 0;
+    ++i;
+    return static_cast<std::uint32_t>(t3);
+  };
+  const std::uint32_t p[9] = {limb(), limb(), limb(), limb(), limb(), limb(), limb(), limb(), limb()};
   const int sh = 32 * k0 + 224 - s;  // fraction bits of p: 191 <= sh <= 256 for |x| > 2^20 (s >= -32)
   auto get64 = [&p](int pos) -> std::uint64_t {  // bits [pos, pos + 64), pos >= 0
     const int w = pos / 32, o = pos % 32;
@@ -350,8 +365,13 @@ constexpr reduced reduce_large(double x) noexcept {
     fl <<= lz;
     scale -= lz;
   }
-  const double d1 = static_cast<double>(fh >> 11) * pow2(scale + 11);
-  const double d2 = static_cast<double>(((fh & 0x7ffu) << 42) | (fl >> 22)) * pow2(scale + 11 - 53);
+  // 53-bit integers to double from their 32-bit halves (exact; no 64-bit conversion call, whose stack is the
+  // largest of libgcc's soft-float helpers on Cortex-M0+).
+  auto u53 = [](std::uint64_t v) constexpr noexcept {
+    return static_cast<double>(static_cast<std::uint32_t>(v >> 32)) * 0x1p32 + static_cast<double>(static_cast<std::uint32_t>(v));
+  };
+  const double d1 = u53(fh >> 11) * pow2(scale + 11);
+  const double d2 = u53(((fh & 0x7ffu) << 42) | (fl >> 22)) * pow2(scale + 11 - 53);
   const dd pr = two_prod(d1, pio2_hi);
   const double lo = pr.lo + (d1 * pio2_lo + d2 * pio2_hi);
   dd r = two_sum(pr.hi, lo);
@@ -592,6 +612,28 @@ constexpr sin_cos<float> sincos_dbl(float x) noexcept {
   return {static_cast<float>(sin_from(q)), static_cast<float>(cos_from(q))};
 }
 
+// The arguments the native single-precision kernels leave to double (|x| > 6144, inf, NaN; Cortex-M0/M4F), out of
+// line, the medium (Cody-Waite) and the large (Payne-Hanek) reductions in separate calls under a thin frame: the
+// large reduction's stack, the deepest of the float functions on Cortex-M0+, then adds to neither the native
+// kernel's frame nor the medium path's. The same results as sincos_dbl.
+QORIENT_DETAIL_FLT_NOINLINE constexpr sin_cos<float> sincos_dbl_medium(float x) noexcept {  // |x| <= 2^20
+  const reduced_f q = reduce_f(static_cast<double>(x));
+  const double v[2] = {ksinf(q.r), kcosf(q.r)};
+  return {static_cast<float>(flip_sign(v[q.n & 1], q.n & 2)),
+          static_cast<float>(flip_sign(v[(q.n + 1) & 1], (q.n + 1) & 2))};
+}
+QORIENT_DETAIL_FLT_NOINLINE constexpr sin_cos<float> sincos_of_reduced(const reduced& q) noexcept {
+  return {static_cast<float>(sin_from(q)), static_cast<float>(cos_from(q))};
+}
+QORIENT_DETAIL_FLT_NOINLINE constexpr sin_cos<float> sincos_dbl_large(float x) noexcept {  // |x| > 2^20, inf, NaN
+  if (is_nan(x)) return {x, x};
+  if (is_inf(x)) return {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::quiet_NaN()};
+  return sincos_of_reduced(reduce_large(static_cast<double>(x)));
+}
+QORIENT_DETAIL_FLT_NOINLINE constexpr sin_cos<float> sincos_beyond_native(float x) noexcept {
+  return fabs(static_cast<double>(x)) <= 0x1p20 ? sincos_dbl_medium(x) : sincos_dbl_large(x);
+}
+
 constexpr float atan2_dbl(float y, float x) noexcept {
   float out = 0.0f;
   if (atan2_special(y, x, pi_f, pio2_f, pio4_f, three_pio4_f, out)) return out;
@@ -785,7 +827,7 @@ template <bool IntReduce = native_int_reduce>
 constexpr float sin_native(float x) noexcept {
   const std::uint32_t ax = to_bits(x) & 0x7fffffffu;
   if (ax < 0x39800000u) return x;  // |x| < 2^-12: |sin x - x| < 2^-26 |x|; keeps sin(-0) == -0, subnormals
-  if (ax > native_trig_max) return sin_dbl(x);  // huge, inf, NaN
+  if (ax > native_trig_max) return sincos_beyond_native(x).sin;  // huge, inf, NaN
   const reduced_ff q = reduce_sel<IntReduce>(x);
   const float v = (q.n & 1) ? kcos_native<IntReduce>(q.y, q.yy) : ksin_native(q.y, q.yy);
   return flip_sign_f(v, (q.n & 2) != 0);
@@ -794,7 +836,7 @@ template <bool IntReduce = native_int_reduce>
 constexpr float cos_native(float x) noexcept {
   const std::uint32_t ax = to_bits(x) & 0x7fffffffu;
   if (ax < 0x39800000u) return 1.0f;  // |x| < 2^-12: 1 - cos x < 2^-25
-  if (ax > native_trig_max) return cos_dbl(x);
+  if (ax > native_trig_max) return sincos_beyond_native(x).cos;
   const reduced_ff q = reduce_sel<IntReduce>(x);
   const float v = (q.n & 1) ? ksin_native(q.y, q.yy) : kcos_native<IntReduce>(q.y, q.yy);
   return flip_sign_f(v, ((q.n + 1) & 2) != 0);
@@ -803,7 +845,7 @@ template <bool IntReduce = native_int_reduce>
 constexpr sin_cos<float> sincos_native(float x) noexcept {
   const std::uint32_t ax = to_bits(x) & 0x7fffffffu;
   if (ax < 0x39800000u) return {x, 1.0f};
-  if (ax > native_trig_max) return {sin_dbl(x), cos_dbl(x)};
+  if (ax > native_trig_max) return sincos_beyond_native(x);
   const reduced_ff q = reduce_sel<IntReduce>(x);
   const float s = ksin_native(q.y, q.yy), c = kcos_native<IntReduce>(q.y, q.yy);
   return {flip_sign_f((q.n & 1) ? c : s, (q.n & 2) != 0), flip_sign_f((q.n & 1) ? s : c, ((q.n + 1) & 2) != 0)};
