@@ -27,9 +27,9 @@ if(NOT QORIENT_FIRMWARE)
   if(QORIENT_ARM_CXX)
     add_test(NAME fw_size_table COMMAND ${fw_dir}/size-table.sh ${PROJECT_SOURCE_DIR} ${QORIENT_ARM_CXX})
     set_tests_properties(fw_size_table PROPERTIES LABELS "firmware;freestanding" TIMEOUT 600)
-    # The 512-byte stack promise on M0+ is not met yet by polar and interpolate_affine (docs/firmware.md): the
-    # check is registered but disabled until it is, so CTest lists it as not run instead of hiding it. Run it by
-    # hand: tests/firmware/stack-table.sh .
+    # The 512-byte stack promise on M0+ is not met yet by every public function (docs/firmware.md lists them):
+    # the check is registered but disabled until it is, so CTest lists it as not run instead of hiding it. Run it
+    # by hand: tests/firmware/stack-table.sh .
     add_test(NAME fw_stack_table COMMAND ${fw_dir}/stack-table.sh ${PROJECT_SOURCE_DIR} ${QORIENT_ARM_CXX})
     set_tests_properties(fw_stack_table PROPERTIES LABELS "firmware;freestanding" TIMEOUT 600 DISABLED TRUE)
   endif()
@@ -83,6 +83,11 @@ qorient_add_firmware(fw_math_${fw_target} math_selftest.cpp)
 qorient_add_firmware(fw_groups_${fw_target} groups_selftest.cpp)
 qorient_add_firmware(fw_arcball_${fw_target} ${fw_example}/main.cpp)
 target_include_directories(fw_arcball_${fw_target} PRIVATE ${fw_example} ${PROJECT_SOURCE_DIR}/platform/include)
+
+# The stack probe (stack-table.sh measures it): compiled here so that it keeps compiling; never linked.
+add_library(fw_stack_probe_${fw_target} OBJECT stack_probe.cpp)
+target_link_libraries(fw_stack_probe_${fw_target} PRIVATE qorient::qorient)
+target_compile_options(fw_stack_probe_${fw_target} PRIVATE ${QORIENT_WARNINGS})
 
 # Instruction counts: the plugin is a host shared library, built with the host C compiler.
 find_program(QORIENT_HOST_CC NAMES cc gcc clang)

@@ -1,11 +1,10 @@
 #!/usr/bin/env bash
 # Worst stack depth on Cortex-M0+ (-Os, -O2) and M4F (-O2), from GCC's -fcallgraph-info=su (frames of every function
 # on the deepest call chain; libgcc helpers, which GCC cannot see, at their stack measured from libgcc's disassembly
-# by libgcc-frames.sh; anything else without a frame, e.g. memset, as 64 bytes). Prints two markdown tables: each
-# entry point of the firmware cost bench (tests/firmware/cost_entries.hpp), and the deepest public functions (in
-# namespace qorient, not qorient::detail) of every instantiation the firmware self-tests make (math_selftest.cpp,
-# groups_selftest.cpp, arcball_selftest.cpp when present). Exits 1 if any of them needs more than 512 bytes on M0+
-# (the library's promise).
+# by libgcc-frames.sh; anything else without a frame, e.g. memcpy, as 64 bytes). Prints two markdown tables: each
+# entry point of the firmware cost bench (tests/firmware/cost_entries.hpp), and every public function of the stack
+# probe (tests/firmware/stack_probe.cpp: one out-of-line call per function and scalar type) on M0+. Exits 1 if
+# any of them needs more than 512 bytes on M0+ (the library's promise).
 # Usage: stack-table.sh SOURCE_DIR [CXX [OBJDUMP]]
 set -euo pipefail
 src=$1
@@ -45,16 +44,11 @@ run() {  # target opt -> "bytes<TAB>name" lines of the cost entries
   ci=$(compile "$1" "$2" "$src/tests/firmware/cost_bench.cpp")
   depths "$1" '(^|:)_ZN4cost' "$ci" | simplify | sort -t$'\t' -k2
 }
-public() {  # target opt -> "bytes<TAB>name" of the public functions the self-tests instantiate, deepest first
-  local t=$1 o=$2 cis=() f
-  for f in "$src/tests/firmware/math_selftest.cpp" "$src/tests/firmware/groups_selftest.cpp" \
-    "$src/platform/firmware/arcball-controller/main.cpp"; do
-    [ -f "$f" ] && cis+=("$(compile "$t" "$o" "$f")")
-  done
-  depths "$t" '(^|:)_ZN?K?7qorient' "${cis[@]}" | grep -v $'\t''[^(]*qorient::detail::' |
-    sed -e 's/^\([0-9]*\)\t\(constexpr \)\{0,1\}\(static \)\{0,1\}[^(]* \(qorient::[^(]*\)(.*) \(const \)\{0,1\}\(noexcept \)\{0,1\}\[with \(.*\)\]$/\1\t\4 [\7]/' \
-      -e 's/^\([0-9]*\)\t\(constexpr \)\{0,1\}[^(]* \(qorient::[^(]*\)(.*$/\1\t\3/' | simplify |
-    sort -t$'\t' -k2,2 -u | sort -t$'\t' -k1,1nr
+probe() {  # target opt -> "bytes<TAB>function<TAB>type" of each stack probe
+  local ci
+  ci=$(compile "$1" "$2" "$src/tests/firmware/stack_probe.cpp")
+  depths "$1" '(^|:)_ZN5probe' "$ci" | simplify |
+    sed -e 's/^\([0-9]*\)\tvoid probe::\([a-z0-9_]*\)<\(.*\)>$/\1\t\2\t\3/' -e 's/_\t/\t/' | grep -E $'^[0-9]+\t[a-z0-9_]+\t[a-z0-9_]+$' | sort -t$'\t' -k2,3
 }
 run m0plus -Os > "$tmp/a"
 run m0plus -O2 > "$tmp/b"
@@ -68,23 +62,26 @@ done
 worst=$(cut -f1 "$tmp/a" "$tmp/b" | sort -n | tail -1)
 echo
 echo "Worst entry point on M0+: $worst bytes (limit 512)."
-public m0plus -Os > "$tmp/pa"
-public m0plus -O2 > "$tmp/pb"
-n=$(cat "$tmp/pa" "$tmp/pb" | cut -f2 | sort -u | wc -l)
+probe m0plus -Os > "$tmp/pa"
+probe m0plus -O2 > "$tmp/pb"
 echo
-echo "The ten deepest of the $n public function instantiations the firmware self-tests make (M0+; the worst of -Os"
-echo "and -O2 first):"
+echo "Every public function of the stack probe (tests/firmware/stack_probe.cpp), M0+ -Os / -O2, in bytes; above"
+echo "512 in bold:"
 echo
-echo "| public function | M0+ -Os | M0+ -O2 |"
-echo "|---|---|---|"
-# (a function inlined everywhere at one level has no frame of its own there: "inlined")
-awk -F'\t' 'FNR == 1 { f++ } { d[f, $2] = $1; n[$2] = 1 }
-  END { for (k in n) { a = ((1, k) in d) ? d[1, k] : "inlined"; b = ((2, k) in d) ? d[2, k] : "inlined"
-          m = (a + 0 > b + 0) ? a + 0 : b + 0; printf "%d\t| %s | %s | %s |\n", m, k, a, b } }' "$tmp/pa" "$tmp/pb" |
-  sort -t$'\t' -k1,1nr | head -10 | cut -f2-
+echo "| function | float | q2_30 | q2_14 | q16_16 |"
+echo "|---|---|---|---|---|"
+awk -F'\t' 'FNR == 1 { f++ } { d[f, $2, $3] = $1; if (!($2 in seen)) { seen[$2] = 1; order[++n] = $2 } }
+  function cell(k, t,   a, b, s) {
+    a = d[1, k, t]; b = d[2, k, t]
+    s = (a > 512 ? "**" a "**" : a) " / " (b > 512 ? "**" b "**" : b)
+    return s }
+  END { for (i = 1; i <= n; i++) { k = order[i]
+          printf "| %s | %s | %s | %s | %s |\n", k, cell(k, "float"), cell(k, "q2_30"), cell(k, "q2_14"), cell(k, "q16_16") } }' \
+  "$tmp/pa" "$tmp/pb"
 pworst=$(cut -f1 "$tmp/pa" "$tmp/pb" | sort -n | tail -1)
+over=$(cat "$tmp/pa" "$tmp/pb" | awk -F'\t' '$1 > 512 { print $2 "<" $3 ">" }' | sort -u | wc -l)
 echo
-echo "Worst public function on M0+: $pworst bytes (limit 512)."
+echo "Worst public function on M0+: $pworst bytes (limit 512); $over of $(cut -f2,3 "$tmp/pa" | sort -u | wc -l) function instantiations above it."
 status=0
 [ "$worst" -le 512 ] && [ "$pworst" -le 512 ] || status=1
 exit $status

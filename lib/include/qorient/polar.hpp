@@ -84,47 +84,75 @@ constexpr vec3<T> any_orthogonal(vec3<T> u) noexcept {
 
 // SVD of a 3x3 matrix by one-sided Jacobi: columns of B = A V made orthogonal; singular values sorted decreasing;
 // U completed to a right-handed... orthonormal frame where rank < 3. Returns the sweeps used.
+// The stages of the decompositions: out of line on ARMv6-M (Cortex-M0/M0+), so that the 64-bit temporaries of each
+// step do not pile up in one stack frame there, and results are written in place rather than returned through
+// copies (the stack promise of docs/firmware.md); the compiler's choice elsewhere. The same operations either way.
+#if defined(__ARM_ARCH_6M__)
+#define QORIENT_DETAIL_POLAR_STAGE QORIENT_DETAIL_NOINLINE
+#else
+#define QORIENT_DETAIL_POLAR_STAGE
+#endif
+
+// One Jacobi rotation of the column pair (bp, bq) making them orthogonal, applied to (vp, vq) too; false when the
+// pair is already orthogonal to rounding.
 template <typename T>
-struct svd3 {
-  mat3<T> u, v;
-  T d[3];
+QORIENT_DETAIL_POLAR_STAGE constexpr bool svd_rotate(vec3<T>& bp, vec3<T>& bq, vec3<T>& vp, vec3<T>& vq) noexcept {
+  const T al = squared_norm(bp), be = squared_norm(bq), ga = dot(bp, bq);
+  if (jacobi_negligible(al, be, ga)) return false;
+  const sin_cos<T> r = jacobi_angle(al, be, ga);
+  if (r.sin == T(0)) return false;
+  const vec3<T> p = bp, q = bq, u = vp, w = vq;
+  bp = {sp2(r.cos, p.x, -r.sin, q.x), sp2(r.cos, p.y, -r.sin, q.y), sp2(r.cos, p.z, -r.sin, q.z)};
+  bq = {sp2(r.sin, p.x, r.cos, q.x), sp2(r.sin, p.y, r.cos, q.y), sp2(r.sin, p.z, r.cos, q.z)};
+  vp = {sp2(r.cos, u.x, -r.sin, w.x), sp2(r.cos, u.y, -r.sin, w.y), sp2(r.cos, u.z, -r.sin, w.z)};
+  vq = {sp2(r.sin, u.x, r.cos, w.x), sp2(r.sin, u.y, r.cos, w.y), sp2(r.sin, u.z, r.cos, w.z)};
+  return true;
+}
+
+// SVD of a 3x3 matrix by one-sided Jacobi: columns of B = A V made orthogonal; singular values sorted decreasing;
+// U completed to a right-handed... orthonormal frame where rank < 3. In place: A in u on entry; U in u and V in v on
+// return, the singular values in d.
+struct svd_info {
   int rank;
   int sweeps;
 };
 template <typename T>
-constexpr svd3<T> svd(const mat3<T>& a) noexcept {
-  vec3<T> b[3] = {a.col(0), a.col(1), a.col(2)};
-  vec3<T> v[3] = {vec3<T>::unit_x(), vec3<T>::unit_y(), vec3<T>::unit_z()};
+constexpr svd_info svd_finish(vec3<T> (&b)[3], vec3<T> (&w)[3], int sweep, mat3<T>& u, mat3<T>& v,
+                              T (&d)[3]) noexcept;
+template <typename T>
+QORIENT_DETAIL_POLAR_STAGE constexpr svd_info svd(mat3<T>& u, mat3<T>& v, T (&d)[3]) noexcept {
+  vec3<T> b[3] = {u.col(0), u.col(1), u.col(2)};
+  vec3<T> w[3] = {vec3<T>::unit_x(), vec3<T>::unit_y(), vec3<T>::unit_z()};
   int sweep = 0;
   for (; sweep < 20; ++sweep) {
     bool rotated = false;
     for (unsigned p = 0; p < 2; ++p) {
       for (unsigned q = p + 1; q < 3; ++q) {
-        const T al = squared_norm(b[p]), be = squared_norm(b[q]), ga = dot(b[p], b[q]);
-        if (jacobi_negligible(al, be, ga)) continue;
-        const sin_cos<T> r = jacobi_angle(al, be, ga);
-        if (r.sin == T(0)) continue;
-        rotated = true;
-        const vec3<T> bp = b[p], bq = b[q], vp = v[p], vq = v[q];
-        b[p] = {sp2(r.cos, bp.x, -r.sin, bq.x), sp2(r.cos, bp.y, -r.sin, bq.y), sp2(r.cos, bp.z, -r.sin, bq.z)};
-        b[q] = {sp2(r.sin, bp.x, r.cos, bq.x), sp2(r.sin, bp.y, r.cos, bq.y), sp2(r.sin, bp.z, r.cos, bq.z)};
-        v[p] = {sp2(r.cos, vp.x, -r.sin, vq.x), sp2(r.cos, vp.y, -r.sin, vq.y), sp2(r.cos, vp.z, -r.sin, vq.z)};
-        v[q] = {sp2(r.sin, vp.x, r.cos, vq.x), sp2(r.sin, vp.y, r.cos, vq.y), sp2(r.sin, vp.z, r.cos, vq.z)};
+        if (svd_rotate(b[p], b[q], w[p], w[q])) rotated = true;
       }
     }
     if (!rotated) break;
   }
-  T s[3] = {norm(b[0]), norm(b[1]), norm(b[2])};
-  // Sort decreasing (three compare-swaps), columns of b and v along.
+  return svd_finish(b, w, sweep, u, v, d);
+}
+// The end of svd: singular values sorted, rank, U = the normalised columns of B completed to a proper frame.
+template <typename T>
+QORIENT_DETAIL_POLAR_STAGE constexpr svd_info svd_finish(vec3<T> (&b)[3], vec3<T> (&w)[3], int sweep, mat3<T>& u,
+                                                         mat3<T>& v, T (&d)[3]) noexcept {
+  T* s = d;
+  s[0] = norm(b[0]);
+  s[1] = norm(b[1]);
+  s[2] = norm(b[2]);
+  // Sort decreasing (three compare-swaps), columns of b and w along.
   auto swap_cols = [&](unsigned i, unsigned j) {
     const T ts = s[i];
     s[i] = s[j];
     s[j] = ts;
-    const vec3<T> tb = b[i], tv = v[i];
+    const vec3<T> tb = b[i], tv = w[i];
     b[i] = b[j];
     b[j] = tb;
-    v[i] = v[j];
-    v[j] = tv;
+    w[i] = w[j];
+    w[j] = tv;
   };
   if (s[0] < s[1]) swap_cols(0, 1);
   if (s[1] < s[2]) swap_cols(1, 2);
@@ -136,18 +164,15 @@ constexpr svd3<T> svd(const mat3<T>& a) noexcept {
   int rank = 0;
   for (int i = 0; i < 3; ++i)
     if (s[i] > floor_v) ++rank;
-  vec3<T> u[3] = {vec3<T>::unit_x(), vec3<T>::unit_y(), vec3<T>::unit_z()};
-  for (int i = 0; i < rank; ++i) {
-    const result<vec3<T>> n = normalize(b[i]);
-    u[i] = n.value;
-  }
-  if (rank == 0) rank = 0;  // u stays the identity
-  if (rank == 1) u[1] = any_orthogonal(u[0]);
-  if (rank <= 2 && rank >= 1) u[2] = cross(u[0], u[1]);
+  for (int i = 0; i < 3; ++i) b[i] = i < rank ? normalize(b[i]).value : vec3<T>{};
+  if (rank == 0) b[0] = vec3<T>::unit_x(), b[1] = vec3<T>::unit_y(), b[2] = vec3<T>::unit_z();  // U: identity
+  if (rank == 1) b[1] = any_orthogonal(b[0]);
+  if (rank <= 2 && rank >= 1) b[2] = cross(b[0], b[1]);
   if (rank < 3)
     for (int i = rank; i < 3; ++i) s[i] = T(0);
-  return {mat3<T>::from_cols(u[0], u[1], u[2]), mat3<T>::from_cols(v[0], v[1], v[2]), {s[0], s[1], s[2]}, rank,
-          sweep};
+  u = mat3<T>::from_cols(b[0], b[1], b[2]);
+  v = mat3<T>::from_cols(w[0], w[1], w[2]);
+  return {rank, sweep};
 }
 
 // V diag(d) V^T.
@@ -160,66 +185,76 @@ constexpr mat3<T> vdvt(const mat3<T>& v, const T (&d)[3]) noexcept {
   return r;
 }
 
+struct polar_info {
+  status code;
+  int iterations;
+};
+
+// R = U V^T, S = V D V^T from U (in r) and V (in s).
 template <typename W>
-constexpr polar_decomposition<W> polar_from_svd(const mat3<W>& a) noexcept {
-  svd3<W> s = svd(a);
-  status code = s.rank < 3 ? status::zero_length : status::ok;
-  mat3<W> u = s.u;
-  if (determinant(u) * determinant(s.v) < W(0)) {
+QORIENT_DETAIL_POLAR_STAGE constexpr void polar_from_uv(mat3<W>& r, mat3<W>& s, const W (&d)[3]) noexcept {
+  const mat3<W> rot = r * transpose(s);
+  s = vdvt(s, d);
+  r = rot;
+}
+
+// The SVD method in place: A in s on entry; R in r, S in s on return.
+template <typename W>
+QORIENT_DETAIL_POLAR_STAGE constexpr polar_info polar_from_svd(mat3<W>& r, mat3<W>& s) noexcept {
+  r = s;
+  W d[3] = {};
+  const svd_info si = svd(r, s, d);
+  status code = si.rank < 3 ? status::zero_length : status::ok;
+  if (determinant(r) * determinant(s) < W(0)) {
     // Make U V^T proper: flip the direction of the smallest singular value (in U; with D's sign when rank == 3).
-    u(0, 2) = -u(0, 2);
-    u(1, 2) = -u(1, 2);
-    u(2, 2) = -u(2, 2);
-    if (s.rank == 3) {
-      s.d[2] = -s.d[2];
+    r(0, 2) = -r(0, 2);
+    r(1, 2) = -r(1, 2);
+    r(2, 2) = -r(2, 2);
+    if (si.rank == 3) {
+      d[2] = -d[2];
       code = status::not_rotation;
     }
   }
-  return {u * transpose(s.v), vdvt(s.v, s.d), code, s.sweeps};
+  polar_from_uv(r, s, d);
+  return {code, si.sweeps};
 }
 
+// One scaled Newton step R <- (g R + R^-T / g) / 2 in place; false (R unchanged) when R is singular. *change: the
+// largest |update| of an entry.
 template <typename W>
-constexpr polar_decomposition<W> polar_newton(const mat3<W>& a) noexcept {
-  mat3<W> r = a;
-  const W det0 = determinant(a);
-  const W half = scalar_traits<W>::from(0.5);
-  const W eps = scalar_traits<W>::epsilon();
-  // Numerically singular (|det| at the rounding level of the column-norm product, Hadamard's bound): SVD method.
-  const W scale = norm(a.col(0)) * norm(a.col(1)) * norm(a.col(2));
-  if (!(abs(det0) > scale * (eps * W(16)))) return polar_from_svd(a);
-  int k = 0;
-  bool scaled = true;
-  for (; k < 32; ++k) {
-    const W det = determinant(r);
-    if (!(det != W(0))) return polar_from_svd(a);
-    const mat3<W> cof = transpose(adjugate(r));  // R^-T = cof / det
-    mat3<W> inv_t{};
-    if constexpr (fixed_v<W>) {
-      for (std::size_t i = 0; i < 9; ++i) inv_t.m[i] = cof.m[i] / det;
-    } else {
-      inv_t = cof * (W(1) / det);
-    }
-    W g = W(1);
-    if (scaled) g = sqrt(sqrt(frobenius2(inv_t) / frobenius2(r)));
-    mat3<W> next{};
-    W change = W(0);
-    const W hg = g * half, hig = half / g;
-    for (std::size_t i = 0; i < 9; ++i) {
-      next.m[i] = sp2(r.m[i], hg, inv_t.m[i], hig);
-      change = max(change, abs(next.m[i] - r.m[i]));
-    }
-    r = next;
-    if (change < W(0.01)) scaled = false;  // near convergence plain Newton is quadratic (Higham 1986, sec. 3)
-    if constexpr (fixed_v<W>) {
-      if (change <= eps + eps) break;
-    } else {
-      if (change <= eps * W(4)) break;
-    }
+QORIENT_DETAIL_POLAR_STAGE constexpr bool newton_step(mat3<W>& r, bool scaled, W* change) noexcept {
+  const W det = determinant(r);
+  if (!(det != W(0))) return false;
+  mat3<W> inv_t = transpose(adjugate(r));  // R^-T = cof / det
+  if constexpr (fixed_v<W>) {
+    for (std::size_t i = 0; i < 9; ++i) inv_t.m[i] = inv_t.m[i] / det;
+  } else {
+    inv_t = inv_t * (W(1) / det);
   }
-  const mat3<W> s = symmetric_part(transpose(r) * a);
-  if (det0 > W(0)) return {r, s, status::ok, k + 1};
-  // det A < 0: r is orthogonal with det -1. R = r H, S' = H S with H = I - 2 v v^T, v the eigenvector of S's
-  // smallest eigenvalue: the nearest proper rotation, A = R S' still.
+  W g = W(1);
+  if (scaled) g = sqrt(sqrt(frobenius2(inv_t) / frobenius2(r)));
+  const W half = scalar_traits<W>::from(0.5);
+  const W hg = g * half, hig = half / g;
+  W c = W(0);
+  for (std::size_t i = 0; i < 9; ++i) {
+    const W next = sp2(r.m[i], hg, inv_t.m[i], hig);
+    c = max(c, abs(next - r.m[i]));
+    r.m[i] = next;
+  }
+  *change = c;
+  return true;
+}
+
+// S = sym(R^T A) in place (A in s).
+template <typename W>
+QORIENT_DETAIL_POLAR_STAGE constexpr void polar_stretch(const mat3<W>& r, mat3<W>& s) noexcept {
+  s = symmetric_part(transpose(r) * s);
+}
+
+// det A < 0: R is orthogonal with det -1. R = R H, S' = H S with H = I - 2 v v^T, v the eigenvector of S's smallest
+// eigenvalue: the nearest proper rotation, A = R S' still.
+template <typename W>
+QORIENT_DETAIL_POLAR_STAGE constexpr void polar_reflect(mat3<W>& r, mat3<W>& s) noexcept {
   W m[3][3] = {};
   for (unsigned i = 0; i < 3; ++i)
     for (unsigned j = 0; j < 3; ++j) m[i][j] = s(i, j);
@@ -232,12 +267,89 @@ constexpr polar_decomposition<W> polar_newton(const mat3<W>& a) noexcept {
   mat3<W> h = mat3<W>::identity();
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) h(i, j) = h(i, j) - W(2) * v[i] * v[j];
-  return {r * h, symmetric_part(h * s), status::not_rotation, k + 1};
+  r = r * h;
+  s = symmetric_part(h * s);
 }
 
-template <typename T, typename W>
-constexpr polar_decomposition<T> polar_cast(const polar_decomposition<W>& p) noexcept {
-  return {mat3_cast<T>(p.rotation), mat3_cast<T>(p.stretch), p.code, p.iterations};
+// Higham's scaled Newton iteration in place (A in s on entry; R in r, S in s on return); iterations 0 (r
+// unspecified, s still A) when A is numerically singular or an iterate turns singular: the caller then takes the
+// SVD method.
+template <typename W>
+QORIENT_DETAIL_POLAR_STAGE constexpr polar_info polar_newton(mat3<W>& r, mat3<W>& s) noexcept {
+  const W det0 = determinant(s);
+  const W eps = scalar_traits<W>::epsilon();
+  // Numerically singular (|det| at the rounding level of the column-norm product, Hadamard's bound): SVD method.
+  const W scale = norm(s.col(0)) * norm(s.col(1)) * norm(s.col(2));
+  if (!(abs(det0) > scale * (eps * W(16)))) return {status::ok, 0};
+  r = s;
+  int k = 0;
+  bool scaled = true;
+  for (; k < 32; ++k) {
+    W change = W(0);
+    if (!newton_step(r, scaled, &change)) return {status::ok, 0};
+    if (change < W(0.01)) scaled = false;  // near convergence plain Newton is quadratic (Higham 1986, sec. 3)
+    if constexpr (fixed_v<W>) {
+      if (change <= eps + eps) break;
+    } else {
+      if (change <= eps * W(4)) break;
+    }
+  }
+  polar_stretch(r, s);
+  if (det0 > W(0)) return {status::ok, k + 1};
+  polar_reflect(r, s);
+  return {status::not_rotation, k + 1};
+}
+
+// Either method in place, in T (A in s on entry; R in r, S in s on return); float computes in double.
+template <typename T>
+QORIENT_DETAIL_POLAR_STAGE constexpr polar_info polar_run(mat3<T>& r, mat3<T>& s, bool newton) noexcept {
+  using W = interp_work_t<T>;
+  if (!finite_mat(s)) {
+    r = mat3<T>::identity();
+    s = mat3<T>::identity();
+    return {status::not_finite, 0};
+  }
+  if constexpr (std::is_same<W, T>::value) {
+    polar_info i{status::ok, 0};
+    if (newton) i = polar_newton(r, s);
+    if (i.iterations == 0) i = polar_from_svd(r, s);
+    return i;
+  } else {
+    mat3<W> rw{}, sw = mat3_cast<W>(s);
+    polar_info i{status::ok, 0};
+    if (newton) i = polar_newton(rw, sw);
+    if (i.iterations == 0) i = polar_from_svd(rw, sw);
+    r = mat3_cast<T>(rw);
+    s = mat3_cast<T>(sw);
+    return i;
+  }
+}
+
+// The rotation of the polar decomposition of m's linear part as a quaternion (into q) and its stretch (into s).
+template <typename T>
+QORIENT_DETAIL_POLAR_STAGE constexpr status polar_parts(const mat4<T>& m, quat<T>& q, mat3<T>& s) noexcept {
+  mat3<T> r{};
+  s = linear(m);
+  const status c = polar_run(r, s, true).code;
+  q = from_mat3(r);
+  return c;
+}
+
+template <typename T>
+QORIENT_DETAIL_POLAR_STAGE constexpr void slerp_into(quat<T>& q1, const quat<T>& q2, T t) noexcept {
+  q1 = slerp(q1, q2, t);
+}
+
+// M(t) = [R(t) S(t), t(t)] from the slerped rotation q and the lerped stretches and translations, into out.
+template <typename T>
+QORIENT_DETAIL_POLAR_STAGE constexpr void affine_blend(const quat<T>& q, mat3<T>& s1, const mat3<T>& s2,
+                                                       const mat4<T>& m1, const mat4<T>& m2, T t,
+                                                       mat4<T>& out) noexcept {
+  const T one = T(1);
+  for (std::size_t i = 0; i < 9; ++i) s1.m[i] = sp2(s1.m[i], one, t, s2.m[i] - s1.m[i]);
+  const vec3<T> a = translation_of(m1), d = translation_of(m2) - a;
+  const vec3<T> tr{sp2(a.x, one, t, d.x), sp2(a.y, one, t, d.y), sp2(a.z, one, t, d.z)};
+  out = mat4<T>::affine(to_mat3(q) * s1, tr);
 }
 
 }  // namespace detail
@@ -246,17 +358,21 @@ constexpr polar_decomposition<T> polar_cast(const polar_decomposition<W>& p) noe
 // Rank-deficient input goes to the SVD method (the Newton step needs R^-1).
 template <typename T>
 constexpr polar_decomposition<T> polar(const mat3<T>& a) noexcept {
-  using W = detail::interp_work_t<T>;
-  if (!detail::finite_mat(a)) return {mat3<T>::identity(), mat3<T>::identity(), status::not_finite, 0};
-  return detail::polar_cast<T>(detail::polar_newton(detail::mat3_cast<W>(a)));
+  polar_decomposition<T> p{{}, a, status::ok, 0};
+  const detail::polar_info i = detail::polar_run(p.rotation, p.stretch, true);
+  p.code = i.code;
+  p.iterations = i.iterations;
+  return p;
 }
 
 // Polar decomposition from the 3x3 SVD (one-sided Jacobi sweeps). Same defined results as polar().
 template <typename T>
 constexpr polar_decomposition<T> polar_svd(const mat3<T>& a) noexcept {
-  using W = detail::interp_work_t<T>;
-  if (!detail::finite_mat(a)) return {mat3<T>::identity(), mat3<T>::identity(), status::not_finite, 0};
-  return detail::polar_cast<T>(detail::polar_from_svd(detail::mat3_cast<W>(a)));
+  polar_decomposition<T> p{{}, a, status::ok, 0};
+  const detail::polar_info i = detail::polar_run(p.rotation, p.stretch, false);
+  p.code = i.code;
+  p.iterations = i.iterations;
+  return p;
 }
 
 // Interpolates two affine matrices (SEED-NOTES, seven steps): translations t1, t2 and stretches S1, S2 (from
@@ -266,15 +382,15 @@ constexpr polar_decomposition<T> polar_svd(const mat3<T>& a) noexcept {
 template <typename T>
 constexpr result<mat4<T>> interpolate_affine(const mat4<T>& m1, const mat4<T>& m2,
                                              typename scalar_traits<T>::type t) noexcept {
-  const polar_decomposition<T> p1 = polar(linear(m1)), p2 = polar(linear(m2));
-  const quat<T> q = slerp(from_mat3(p1.rotation), from_mat3(p2.rotation), t);
-  const T one = T(1);
-  mat3<T> s{};
-  for (std::size_t i = 0; i < 9; ++i) s.m[i] = detail::sp2(p1.stretch.m[i], one, t, p2.stretch.m[i] - p1.stretch.m[i]);
-  const vec3<T> a = translation_of(m1), d = translation_of(m2) - a;
-  const vec3<T> tr{detail::sp2(a.x, one, t, d.x), detail::sp2(a.y, one, t, d.y), detail::sp2(a.z, one, t, d.z)};
-  const status code = p1.code != status::ok ? p1.code : p2.code;
-  return {mat4<T>::affine(to_mat3(q) * s, tr), code};
+  result<mat4<T>> out{};
+  quat<T> q1{}, q2{};
+  mat3<T> s1{}, s2{};
+  const status c1 = detail::polar_parts(m1, q1, s1);
+  const status c2 = detail::polar_parts(m2, q2, s2);
+  detail::slerp_into(q1, q2, t);
+  detail::affine_blend(q1, s1, s2, m1, m2, t, out.value);
+  out.code = c1 != status::ok ? c1 : c2;
+  return out;
 }
 
 }  // namespace qorient

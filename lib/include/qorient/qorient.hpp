@@ -2,11 +2,19 @@
 #ifndef QORIENT_QORIENT_HPP
 #define QORIENT_QORIENT_HPP
 
+#include <qorient/affine.hpp>
+#include <qorient/arcball.hpp>
+#include <qorient/camera.hpp>
+#include <qorient/euler.hpp>
 #include <qorient/fixed.hpp>
 #include <qorient/mat.hpp>
 #include <qorient/math.hpp>
+#include <qorient/polar.hpp>
 #include <qorient/quat.hpp>
+#include <qorient/rodrigues.hpp>
 #include <qorient/scalar.hpp>
+#include <qorient/sensor.hpp>
+#include <qorient/slerp.hpp>
 #include <qorient/status.hpp>
 #include <qorient/vec.hpp>
 

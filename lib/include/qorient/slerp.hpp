@@ -140,7 +140,8 @@ constexpr quat<T> arc_tangent(const quat<T>& u, const arc_halves<T>& s, const qu
 
 // cos a + sin e, each component one exact sum rounded once.
 template <typename T>
-QORIENT_DETAIL_SLERP_STAGE constexpr quat<T> arc_point(const sin_cos<T>& sc, const quat<T>& a, const quat<T>& e) noexcept {
+QORIENT_DETAIL_SLERP_STAGE constexpr quat<T> arc_point(const sin_cos<T>& sc, const quat<T>& a,
+                                                       const quat<T>& e) noexcept {
   return {sp2(sc.cos, a.w, sc.sin, e.w), sp2(sc.cos, a.x, sc.sin, e.x), sp2(sc.cos, a.y, sc.sin, e.y),
           sp2(sc.cos, a.z, sc.sin, e.z)};
 }

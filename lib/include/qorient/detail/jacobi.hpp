@@ -33,6 +33,46 @@ constexpr bool jacobi_negligible(T app, T aqq, T apq) noexcept {
   }
 }
 
+// One rotation of jacobi_eigen: zeroes a[p][q] (a J), accumulating J into v; false when a[p][q] was negligible.
+// Out of line on ARMv6-M (Cortex-M0/M0+), where its 64-bit temporaries would otherwise enlarge the caller's stack
+// frame (docs/firmware.md); the compiler's choice elsewhere.
+#if defined(__ARM_ARCH_6M__)
+#define QORIENT_DETAIL_JACOBI_STAGE QORIENT_DETAIL_NOINLINE
+#else
+#define QORIENT_DETAIL_JACOBI_STAGE
+#endif
+template <typename T, unsigned N>
+QORIENT_DETAIL_JACOBI_STAGE constexpr bool jacobi_rotate(T (&a)[N][N], T (&v)[N][N], unsigned p, unsigned q) noexcept {
+  if (jacobi_negligible(a[p][p], a[q][q], a[p][q])) {
+    a[p][q] = a[q][p] = T(0);
+    return false;
+  }
+  const sin_cos<T> r = jacobi_angle(a[p][p], a[q][q], a[p][q]);
+  const T c = r.cos, s = r.sin;
+  const T app = a[p][p], aqq = a[q][q], apq = a[p][q];
+  if (s == T(0)) {
+    a[p][q] = a[q][p] = T(0);
+    return false;
+  }
+  for (unsigned k = 0; k < N; ++k) {  // A J (columns p, q)
+    if (k == p || k == q) continue;
+    const T akp = a[k][p], akq = a[k][q];
+    a[k][p] = a[p][k] = sp2(c, akp, -s, akq);
+    a[k][q] = a[q][k] = sp2(s, akp, c, akq);
+  }
+  // The 2x2 block, each entry one exact sum (c^2 app - 2cs apq + s^2 aqq ...).
+  const T cc = c * c, ss = s * s, cs = c * s;
+  a[p][p] = sp3(cc, app, -cs, apq + apq, ss, aqq);
+  a[q][q] = sp3(ss, app, cs, apq + apq, cc, aqq);
+  a[p][q] = a[q][p] = T(0);
+  for (unsigned k = 0; k < N; ++k) {
+    const T vkp = v[k][p], vkq = v[k][q];
+    v[k][p] = sp2(c, vkp, -s, vkq);
+    v[k][q] = sp2(s, vkp, c, vkq);
+  }
+  return true;
+}
+
 // Diagonalises the symmetric a in place (eigenvalues on the diagonal, unsorted) and writes the eigenvectors as the
 // columns of v (orthonormal to rounding). At most max_sweeps cyclic sweeps; returns the sweeps used.
 // Fixed: every update is an exact two-term sum rounded once; the caller keeps entries (and eigenvalues) in range.
@@ -43,38 +83,9 @@ constexpr int jacobi_eigen(T (&a)[N][N], T (&v)[N][N], int max_sweeps = 16) noex
   int sweep = 0;
   for (; sweep < max_sweeps; ++sweep) {
     bool rotated = false;
-    for (unsigned p = 0; p + 1 < N; ++p) {
-      for (unsigned q = p + 1; q < N; ++q) {
-        if (jacobi_negligible(a[p][p], a[q][q], a[p][q])) {
-          a[p][q] = a[q][p] = T(0);
-          continue;
-        }
-        const sin_cos<T> r = jacobi_angle(a[p][p], a[q][q], a[p][q]);
-        const T c = r.cos, s = r.sin;
-        const T app = a[p][p], aqq = a[q][q], apq = a[p][q];
-        if (s == T(0)) {
-          a[p][q] = a[q][p] = T(0);
-          continue;
-        }
-        rotated = true;
-        for (unsigned k = 0; k < N; ++k) {  // A J (columns p, q)
-          if (k == p || k == q) continue;
-          const T akp = a[k][p], akq = a[k][q];
-          a[k][p] = a[p][k] = sp2(c, akp, -s, akq);
-          a[k][q] = a[q][k] = sp2(s, akp, c, akq);
-        }
-        // The 2x2 block, each entry one exact sum (c^2 app - 2cs apq + s^2 aqq ...).
-        const T cc = c * c, ss = s * s, cs = c * s;
-        a[p][p] = sp3(cc, app, -cs, apq + apq, ss, aqq);
-        a[q][q] = sp3(ss, app, cs, apq + apq, cc, aqq);
-        a[p][q] = a[q][p] = T(0);
-        for (unsigned k = 0; k < N; ++k) {
-          const T vkp = v[k][p], vkq = v[k][q];
-          v[k][p] = sp2(c, vkp, -s, vkq);
-          v[k][q] = sp2(s, vkp, c, vkq);
-        }
-      }
-    }
+    for (unsigned p = 0; p + 1 < N; ++p)
+      for (unsigned q = p + 1; q < N; ++q)
+        if (jacobi_rotate(a, v, p, q)) rotated = true;
     if (!rotated) break;
   }
   return sweep;

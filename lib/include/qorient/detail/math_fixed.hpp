@@ -513,21 +513,23 @@ constexpr bool isfinite(fixed<S, I, F>) noexcept {
 }
 
 namespace detail {
-// Exact sums of products for sum_products. 16-bit storage: 32-bit products, a 64-bit sum that cannot overflow.
+// Exact sums of products for sum_products, always inline (at -Os GCC would otherwise keep each step of the
+// recursion as a call with its own frame). 16-bit storage: 32-bit products, a 64-bit sum that cannot overflow.
 template <typename S, typename I, unsigned F>
-constexpr void accumulate_narrow(i64&) noexcept {}
+QORIENT_DETAIL_INLINE constexpr void accumulate_narrow(i64&) noexcept {}
 template <typename S, typename I, unsigned F, typename... Rest>
-constexpr void accumulate_narrow(i64& acc, fixed<S, I, F> a, fixed<S, I, F> b, Rest... rest) noexcept {
+QORIENT_DETAIL_INLINE constexpr void accumulate_narrow(i64& acc, fixed<S, I, F> a, fixed<S, I, F> b,
+                                                       Rest... rest) noexcept {
   acc += static_cast<i64>(static_cast<std::int32_t>(a.raw()) * static_cast<std::int32_t>(b.raw()));
   accumulate_narrow<S, I, F>(acc, rest...);
 }
 // 32-bit storage: 64-bit products summed modulo 2^64 (well defined), plus the sum of each product's top bits
 // (p >> 56), which tells whether the exact sum fits 64 bits.
 template <typename S, typename I, unsigned F>
-constexpr void accumulate_wide(u64&, std::int32_t&) noexcept {}
+QORIENT_DETAIL_INLINE constexpr void accumulate_wide(u64&, std::int32_t&) noexcept {}
 template <typename S, typename I, unsigned F, typename... Rest>
-constexpr void accumulate_wide(u64& acc, std::int32_t& top, fixed<S, I, F> a, fixed<S, I, F> b,
-                               Rest... rest) noexcept {
+QORIENT_DETAIL_INLINE constexpr void accumulate_wide(u64& acc, std::int32_t& top, fixed<S, I, F> a, fixed<S, I, F> b,
+                                                     Rest... rest) noexcept {
   const i64 p = static_cast<i64>(a.raw()) * static_cast<i64>(b.raw());
   acc += static_cast<u64>(p);
   top += static_cast<std::int32_t>(floor_shift(p, 56));  // in [-64, 64]

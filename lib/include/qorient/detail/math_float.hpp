@@ -368,7 +368,8 @@ constexpr reduced reduce_large(double x) noexcept {
   // 53-bit integers to double from their 32-bit halves (exact; no 64-bit conversion call, whose stack is the
   // largest of libgcc's soft-float helpers on Cortex-M0+).
   auto u53 = [](std::uint64_t v) constexpr noexcept {
-    return static_cast<double>(static_cast<std::uint32_t>(v >> 32)) * 0x1p32 + static_cast<double>(static_cast<std::uint32_t>(v));
+    return static_cast<double>(static_cast<std::uint32_t>(v >> 32)) * 0x1p32 +
+           static_cast<double>(static_cast<std::uint32_t>(v));
   };
   const double d1 = u53(fh >> 11) * pow2(scale + 11);
   const double d2 = u53(((fh & 0x7ffu) << 42) | (fl >> 22)) * pow2(scale + 11 - 53);
