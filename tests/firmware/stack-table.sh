@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Worst stack depth on Cortex-M0+ (-Os, -O2) and M4F (-O2), from GCC's -fcallgraph-info=su (frames of every function
 # on the deepest call chain; libgcc helpers, which GCC cannot see, at their stack measured from libgcc's disassembly
-# by libgcc-frames.sh; anything else without a frame, e.g. memcpy, as 64 bytes). Prints two markdown tables: each
+# by libgcc-frames.sh; memcpy, memset and the like at the frames of the firmware runtime's tests/firmware/memfuncs.c;
+# anything else without a frame as 64 bytes). Prints two markdown tables: each
 # entry point of the firmware cost bench (tests/firmware/cost_entries.hpp), and every public function of the stack
 # probe (tests/firmware/stack_probe.cpp: one out-of-line call per function and scalar type) on M0+. Exits 1 if
 # any of them needs more than 512 bytes on M0+ (the library's promise).
@@ -32,9 +33,16 @@ compile() {  # target opt source -> .ci path
 depths() {  # target roots-regex .ci files... -> "bytes<TAB>label" lines
   local t=$1 roots=$2
   shift 2
-  [ -f "$tmp/lib-$t" ] ||
+  if [ ! -f "$tmp/lib-$t" ]; then
     # shellcheck disable=SC2086
     "$src/tests/firmware/libgcc-frames.sh" "$("$cxx" ${cpu[$t]} -print-libgcc-file-name)" "$objdump" > "$tmp/lib-$t"
+    # memcpy, memset, ...: the firmware runtime's (memfuncs.c, as the images link them), from -fstack-usage
+    # shellcheck disable=SC2086
+    (cd "$tmp" && "${cxx%++}cc" ${cpu[$t]} -O2 -fno-tree-loop-distribute-patterns -fstack-usage \
+      -c "$src/tests/firmware/memfuncs.c" -o "mem-$t.o")
+    awk -F'\t' '{ n = $1; sub(/.*:/, "", n); print n, $2 }' "$tmp/mem-$t.su" |
+      awk '{ print $1, $2; print "__builtin_" $1, $2 }' >> "$tmp/lib-$t"
+  fi
   for ci in "$@"; do
     awk -v ROOTS="$roots" -v LIBGCC=64 -v LIBFRAMES="$tmp/lib-$t" -f "$src/tests/firmware/stack-depth.awk" "$ci"
   done

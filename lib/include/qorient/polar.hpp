@@ -96,16 +96,28 @@ constexpr vec3<T> any_orthogonal(vec3<T> u) noexcept {
 // One Jacobi rotation of the column pair (bp, bq) making them orthogonal, applied to (vp, vq) too; false when the
 // pair is already orthogonal to rounding.
 template <typename T>
-QORIENT_DETAIL_POLAR_STAGE constexpr bool svd_rotate(vec3<T>& bp, vec3<T>& bq, vec3<T>& vp, vec3<T>& vq) noexcept {
-  const T al = squared_norm(bp), be = squared_norm(bq), ga = dot(bp, bq);
-  if (jacobi_negligible(al, be, ga)) return false;
-  const sin_cos<T> r = jacobi_angle(al, be, ga);
-  if (r.sin == T(0)) return false;
+QORIENT_DETAIL_POLAR_STAGE constexpr void svd_gram(const vec3<T>& bp, const vec3<T>& bq, T (&g)[3]) noexcept {
+  g[0] = squared_norm(bp);
+  g[1] = squared_norm(bq);
+  g[2] = dot(bp, bq);
+}
+template <typename T>
+QORIENT_DETAIL_POLAR_STAGE constexpr void svd_apply(vec3<T>& bp, vec3<T>& bq, vec3<T>& vp, vec3<T>& vq,
+                                                    const sin_cos<T>& r) noexcept {
   const vec3<T> p = bp, q = bq, u = vp, w = vq;
   bp = {sp2(r.cos, p.x, -r.sin, q.x), sp2(r.cos, p.y, -r.sin, q.y), sp2(r.cos, p.z, -r.sin, q.z)};
   bq = {sp2(r.sin, p.x, r.cos, q.x), sp2(r.sin, p.y, r.cos, q.y), sp2(r.sin, p.z, r.cos, q.z)};
   vp = {sp2(r.cos, u.x, -r.sin, w.x), sp2(r.cos, u.y, -r.sin, w.y), sp2(r.cos, u.z, -r.sin, w.z)};
   vq = {sp2(r.sin, u.x, r.cos, w.x), sp2(r.sin, u.y, r.cos, w.y), sp2(r.sin, u.z, r.cos, w.z)};
+}
+template <typename T>
+QORIENT_DETAIL_POLAR_STAGE constexpr bool svd_rotate(vec3<T>& bp, vec3<T>& bq, vec3<T>& vp, vec3<T>& vq) noexcept {
+  T g[3] = {};
+  svd_gram(bp, bq, g);
+  if (jacobi_negligible(g[0], g[1], g[2])) return false;
+  const sin_cos<T> r = jacobi_angle(g[0], g[1], g[2]);
+  if (r.sin == T(0)) return false;
+  svd_apply(bp, bq, vp, vq, r);
   return true;
 }
 
@@ -135,14 +147,24 @@ QORIENT_DETAIL_POLAR_STAGE constexpr svd_info svd(mat3<T>& u, mat3<T>& v, T (&d)
   }
   return svd_finish(b, w, sweep, u, v, d);
 }
+template <typename T>
+QORIENT_DETAIL_POLAR_STAGE constexpr T column_norm(const vec3<T>& x) noexcept {
+  return norm(x);
+}
+// The first `rank` columns normalised, the others completing a right-handed orthonormal frame (identity: rank 0).
+template <typename T>
+QORIENT_DETAIL_POLAR_STAGE constexpr void complete_frame(vec3<T> (&b)[3], int rank) noexcept {
+  for (int i = 0; i < 3; ++i) b[i] = i < rank ? normalize(b[i]).value : vec3<T>{};
+  if (rank == 0) b[0] = vec3<T>::unit_x(), b[1] = vec3<T>::unit_y(), b[2] = vec3<T>::unit_z();
+  if (rank == 1) b[1] = any_orthogonal(b[0]);
+  if (rank <= 2 && rank >= 1) b[2] = cross(b[0], b[1]);
+}
 // The end of svd: singular values sorted, rank, U = the normalised columns of B completed to a proper frame.
 template <typename T>
 QORIENT_DETAIL_POLAR_STAGE constexpr svd_info svd_finish(vec3<T> (&b)[3], vec3<T> (&w)[3], int sweep, mat3<T>& u,
                                                          mat3<T>& v, T (&d)[3]) noexcept {
   T* s = d;
-  s[0] = norm(b[0]);
-  s[1] = norm(b[1]);
-  s[2] = norm(b[2]);
+  for (int i = 0; i < 3; ++i) s[i] = column_norm(b[i]);
   // Sort decreasing (three compare-swaps), columns of b and w along.
   auto swap_cols = [&](unsigned i, unsigned j) {
     const T ts = s[i];
@@ -164,10 +186,7 @@ QORIENT_DETAIL_POLAR_STAGE constexpr svd_info svd_finish(vec3<T> (&b)[3], vec3<T
   int rank = 0;
   for (int i = 0; i < 3; ++i)
     if (s[i] > floor_v) ++rank;
-  for (int i = 0; i < 3; ++i) b[i] = i < rank ? normalize(b[i]).value : vec3<T>{};
-  if (rank == 0) b[0] = vec3<T>::unit_x(), b[1] = vec3<T>::unit_y(), b[2] = vec3<T>::unit_z();  // U: identity
-  if (rank == 1) b[1] = any_orthogonal(b[0]);
-  if (rank <= 2 && rank >= 1) b[2] = cross(b[0], b[1]);
+  complete_frame(b, rank);
   if (rank < 3)
     for (int i = rank; i < 3; ++i) s[i] = T(0);
   u = mat3<T>::from_cols(b[0], b[1], b[2]);
@@ -254,7 +273,7 @@ QORIENT_DETAIL_POLAR_STAGE constexpr void polar_stretch(const mat3<W>& r, mat3<W
 // det A < 0: R is orthogonal with det -1. R = R H, S' = H S with H = I - 2 v v^T, v the eigenvector of S's smallest
 // eigenvalue: the nearest proper rotation, A = R S' still.
 template <typename W>
-QORIENT_DETAIL_POLAR_STAGE constexpr void polar_reflect(mat3<W>& r, mat3<W>& s) noexcept {
+QORIENT_DETAIL_POLAR_STAGE constexpr vec3<W> smallest_eigenvector(const mat3<W>& s) noexcept {
   W m[3][3] = {};
   for (unsigned i = 0; i < 3; ++i)
     for (unsigned j = 0; j < 3; ++j) m[i][j] = s(i, j);
@@ -263,24 +282,37 @@ QORIENT_DETAIL_POLAR_STAGE constexpr void polar_reflect(mat3<W>& r, mat3<W>& s) 
   unsigned lo = 0;
   for (unsigned i = 1; i < 3; ++i)
     if (m[i][i] < m[lo][lo]) lo = i;
-  const vec3<W> v{vv[0][lo], vv[1][lo], vv[2][lo]};
+  return {vv[0][lo], vv[1][lo], vv[2][lo]};
+}
+template <typename W>
+QORIENT_DETAIL_POLAR_STAGE constexpr void householder_apply(mat3<W>& r, mat3<W>& s, const vec3<W>& v) noexcept {
   mat3<W> h = mat3<W>::identity();
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) h(i, j) = h(i, j) - W(2) * v[i] * v[j];
   r = r * h;
   s = symmetric_part(h * s);
 }
+template <typename W>
+QORIENT_DETAIL_POLAR_STAGE constexpr void polar_reflect(mat3<W>& r, mat3<W>& s) noexcept {
+  householder_apply(r, s, smallest_eigenvector(s));
+}
 
 // Higham's scaled Newton iteration in place (A in s on entry; R in r, S in s on return); iterations 0 (r
 // unspecified, s still A) when A is numerically singular or an iterate turns singular: the caller then takes the
 // SVD method.
+// det A, or 0 when A is numerically singular (|det| at the rounding level of the column-norm product, Hadamard's
+// bound).
+template <typename W>
+QORIENT_DETAIL_POLAR_STAGE constexpr W regular_determinant(const mat3<W>& a) noexcept {
+  const W det = determinant(a);
+  const W scale = norm(a.col(0)) * norm(a.col(1)) * norm(a.col(2));
+  return abs(det) > scale * (scalar_traits<W>::epsilon() * W(16)) ? det : W(0);
+}
 template <typename W>
 QORIENT_DETAIL_POLAR_STAGE constexpr polar_info polar_newton(mat3<W>& r, mat3<W>& s) noexcept {
-  const W det0 = determinant(s);
+  const W det0 = regular_determinant(s);
   const W eps = scalar_traits<W>::epsilon();
-  // Numerically singular (|det| at the rounding level of the column-norm product, Hadamard's bound): SVD method.
-  const W scale = norm(s.col(0)) * norm(s.col(1)) * norm(s.col(2));
-  if (!(abs(det0) > scale * (eps * W(16)))) return {status::ok, 0};
+  if (!(det0 != W(0))) return {status::ok, 0};  // numerically singular: the SVD method
   r = s;
   int k = 0;
   bool scaled = true;

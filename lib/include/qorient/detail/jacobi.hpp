@@ -34,26 +34,18 @@ constexpr bool jacobi_negligible(T app, T aqq, T apq) noexcept {
 }
 
 // One rotation of jacobi_eigen: zeroes a[p][q] (a J), accumulating J into v; false when a[p][q] was negligible.
-// Out of line on ARMv6-M (Cortex-M0/M0+), where its 64-bit temporaries would otherwise enlarge the caller's stack
-// frame (docs/firmware.md); the compiler's choice elsewhere.
+// Its steps are out of line on ARMv6-M (Cortex-M0/M0+), where their 64-bit temporaries would otherwise share one
+// stack frame under the angle's atan2 (docs/firmware.md); the compiler's choice elsewhere.
 #if defined(__ARM_ARCH_6M__)
 #define QORIENT_DETAIL_JACOBI_STAGE QORIENT_DETAIL_NOINLINE
 #else
 #define QORIENT_DETAIL_JACOBI_STAGE
 #endif
+// a J and v J for the rotation J = (c, s) in the plane (p, q), with a[p][q] zeroed.
 template <typename T, unsigned N>
-QORIENT_DETAIL_JACOBI_STAGE constexpr bool jacobi_rotate(T (&a)[N][N], T (&v)[N][N], unsigned p, unsigned q) noexcept {
-  if (jacobi_negligible(a[p][p], a[q][q], a[p][q])) {
-    a[p][q] = a[q][p] = T(0);
-    return false;
-  }
-  const sin_cos<T> r = jacobi_angle(a[p][p], a[q][q], a[p][q]);
-  const T c = r.cos, s = r.sin;
+QORIENT_DETAIL_JACOBI_STAGE constexpr void jacobi_apply(T (&a)[N][N], T (&v)[N][N], unsigned p, unsigned q, T c,
+                                                        T s) noexcept {
   const T app = a[p][p], aqq = a[q][q], apq = a[p][q];
-  if (s == T(0)) {
-    a[p][q] = a[q][p] = T(0);
-    return false;
-  }
   for (unsigned k = 0; k < N; ++k) {  // A J (columns p, q)
     if (k == p || k == q) continue;
     const T akp = a[k][p], akq = a[k][q];
@@ -70,6 +62,19 @@ QORIENT_DETAIL_JACOBI_STAGE constexpr bool jacobi_rotate(T (&a)[N][N], T (&v)[N]
     v[k][p] = sp2(c, vkp, -s, vkq);
     v[k][q] = sp2(s, vkp, c, vkq);
   }
+}
+template <typename T, unsigned N>
+QORIENT_DETAIL_JACOBI_STAGE constexpr bool jacobi_rotate(T (&a)[N][N], T (&v)[N][N], unsigned p, unsigned q) noexcept {
+  if (jacobi_negligible(a[p][p], a[q][q], a[p][q])) {
+    a[p][q] = a[q][p] = T(0);
+    return false;
+  }
+  const sin_cos<T> r = jacobi_angle(a[p][p], a[q][q], a[p][q]);
+  if (r.sin == T(0)) {
+    a[p][q] = a[q][p] = T(0);
+    return false;
+  }
+  jacobi_apply(a, v, p, q, r.cos, r.sin);
   return true;
 }
 
