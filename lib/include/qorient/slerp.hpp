@@ -62,12 +62,21 @@ constexpr quat<W> quat_cast(quat<T> q) noexcept {
   return {static_cast<W>(q.w), static_cast<W>(q.x), static_cast<W>(q.y), static_cast<W>(q.z)};
 }
 
+// The stages of slerp_arc. Out of line on ARMv6-M (Cortex-M0/M0+), so that the 64-bit temporaries of the norms,
+// the angle and the normalisation do not share one stack frame there (docs/firmware.md, stack); the compiler's
+// choice elsewhere (the same operations either way).
+#if defined(__ARM_ARCH_6M__)
+#define QORIENT_DETAIL_SLERP_STAGE QORIENT_DETAIL_NOINLINE
+#else
+#define QORIENT_DETAIL_SLERP_STAGE
+#endif
+
 // sin and cos, in fixed T, of 2 t phi with phi = atan2(nh, ng) in [0, pi/2] (nh, ng >= 0): phi from the Q61 atan
 // core (error < 2^-32), 2 t phi as one 128-bit product rounded to Q40 and wrapped into (-pi, pi] (the rounded 2 pi
 // adds < 2^-41 per turn), then rounded once to Q30 (|angle| < 2) or Q29 for the Q31 sine/cosine core. The angle so
 // carries ~0.5 LSB of q2_30 instead of the 2-3 LSB of a q3_29 atan2 result doubled and scaled by t.
 template <typename T>
-constexpr sin_cos<T> arc_sincos_fixed(T nh, T ng, T t) noexcept {
+QORIENT_DETAIL_SLERP_STAGE constexpr sin_cos<T> arc_sincos_fixed(T nh, T ng, T t) noexcept {
   const u64 y = static_cast<u64>(nh.raw() < 0 ? 0 : nh.raw()), x = static_cast<u64>(ng.raw() < 0 ? 0 : ng.raw());
   if (y == 0 && x == 0) return {T(0), T(1)};
   const i64 phi61 = atan2_core(y, x);
@@ -89,19 +98,15 @@ constexpr sin_cos<T> arc_sincos_fixed(T nh, T ng, T t) noexcept {
   return sincos_as<T>(A29::from_raw(static_cast<std::int32_t>(round_shift(r, 11))));
 }
 
-// The stages of slerp_arc. Out of line on ARMv6-M (Cortex-M0/M0+), so that the 64-bit temporaries of the norms,
-// the angle and the normalisation do not share one stack frame there (the fixed slerp needed 636 bytes of stack at
-// -O2, now 432); the compiler's choice elsewhere (the same operations either way).
-#if defined(__ARM_ARCH_6M__)
-#define QORIENT_DETAIL_SLERP_STAGE QORIENT_DETAIL_NOINLINE
-#else
-#define QORIENT_DETAIL_SLERP_STAGE
-#endif
 template <typename T>
 struct arc_halves {
   quat<T> h, g;  // (a - b) / 2 and (a + b) / 2: |h| = sin(phi), |g| = cos(phi)
   T nh, ng;
 };
+template <typename T>
+QORIENT_DETAIL_SLERP_STAGE constexpr T arc_norm(const quat<T>& q) noexcept {
+  return norm(q);
+}
 template <typename T>
 QORIENT_DETAIL_SLERP_STAGE constexpr arc_halves<T> arc_halves_of(const quat<T>& a, const quat<T>& b) noexcept {
   const T half = scalar_traits<T>::from(0.5);
@@ -111,8 +116,8 @@ QORIENT_DETAIL_SLERP_STAGE constexpr arc_halves<T> arc_halves_of(const quat<T>& 
                    sp2(a.z, half, b.z, half)},
                   T(0),
                   T(0)};
-  s.nh = norm(s.h);
-  s.ng = norm(s.g);
+  s.nh = arc_norm(s.h);
+  s.ng = arc_norm(s.g);
   return s;
 }
 // The tangent at a towards b, |h|^2 g - |g|^2 h (length |h| |g| for unit a, b).
@@ -146,9 +151,9 @@ QORIENT_DETAIL_SLERP_STAGE constexpr quat<T> arc_point(const sin_cos<T>& sc, con
           sp2(sc.cos, a.z, sc.sin, e.z)};
 }
 
-// The arc from unit a towards unit b (not hemisphere-aligned here), at t.
+// The arc from unit a towards unit b (not hemisphere-aligned here), at t (a stage: see arc_halves_of).
 template <typename T>
-constexpr quat<T> slerp_arc(const quat<T>& a, const quat<T>& b, T t) noexcept {
+QORIENT_DETAIL_SLERP_STAGE constexpr quat<T> slerp_arc(const quat<T>& a, const quat<T>& b, T t) noexcept {
   const arc_halves<T> s = arc_halves_of(a, b);
   sin_cos<T> sc{};
   if constexpr (fixed_v<T>) {
@@ -392,10 +397,14 @@ constexpr quat<float> slerp_float(quat<float> qa, quat<float> qb, float t, bool 
 
 // Both ends normalised (zero: identity), the second flipped onto the requested arc (a stage: see arc_halves_of).
 template <typename T>
+QORIENT_DETAIL_SLERP_STAGE constexpr void align_ends(quat<T> (&q)[2], bool shortest) noexcept {
+  if ((dot(q[0], q[1]) < T(0)) == shortest) q[1] = -q[1];
+}
+template <typename T>
 QORIENT_DETAIL_SLERP_STAGE constexpr void slerp_ends(quat<T> (&q)[2], bool shortest) noexcept {
   q[0] = unit_or_identity(q[0]);
   q[1] = unit_or_identity(q[1]);
-  if ((dot(q[0], q[1]) < T(0)) == shortest) q[1] = -q[1];
+  align_ends(q, shortest);
 }
 
 template <typename T>
