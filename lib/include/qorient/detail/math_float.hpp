@@ -25,6 +25,15 @@
 
 #include <qorient/scalar.hpp>
 
+// Forced inlining and kept out of line (GCC and Clang; nothing elsewhere).
+#if defined(__GNUC__) || defined(__clang__)
+#define QORIENT_DETAIL_FLT_INLINE __attribute__((always_inline))
+#define QORIENT_DETAIL_FLT_NOINLINE __attribute__((noinline))
+#else
+#define QORIENT_DETAIL_FLT_INLINE
+#define QORIENT_DETAIL_FLT_NOINLINE
+#endif
+
 #if (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
 #define QORIENT_DETAIL_HW_SQRT_F32 1
 #define QORIENT_DETAIL_HW_SQRT_F64 1
@@ -205,14 +214,14 @@ struct dd {
 };
 
 // Knuth's TwoSum: hi + lo == a + b exactly.
-constexpr dd two_sum(double a, double b) noexcept {
+QORIENT_DETAIL_FLT_INLINE constexpr dd two_sum(double a, double b) noexcept {
   const double s = a + b;
   const double bb = s - a;
   return {s, (a - (s - bb)) + (b - bb)};
 }
 // Dekker's product with a bit-mask split (26 + 27 bits): lo is a*b - hi to within 2^-78 |a*b|. The split is by
 // masking, not Veltkamp's multiplication, so FMA contraction cannot break it.
-constexpr dd two_prod(double a, double b) noexcept {
+QORIENT_DETAIL_FLT_INLINE constexpr dd two_prod(double a, double b) noexcept {
   const double p = a * b;
   const double ah = f64(to_bits(a) & 0xfffffffff8000000ull), al = a - ah;
   const double bh = f64(to_bits(b) & 0xfffffffff8000000ull), bl = b - bh;
@@ -259,14 +268,6 @@ inline constexpr double atan_tab_lo[9] = {0.0,
                                           -0x1.8c34d25aadef6p-56,
                                           0x1.1a62633145c07p-55};
 
-#if defined(__GNUC__) || defined(__clang__)
-#define QORIENT_DETAIL_FLT_INLINE __attribute__((always_inline))
-#define QORIENT_DETAIL_FLT_NOINLINE __attribute__((noinline))
-#else
-#define QORIENT_DETAIL_FLT_INLINE
-#define QORIENT_DETAIL_FLT_NOINLINE
-#endif
-
 // Bits of 2/pi, 32 per word, most significant first (1344 bits; enough for every finite double).
 inline constexpr std::uint32_t two_over_pi_bits[42] = {
     0xA2F9836Eu, 0x4E441529u, 0xFC2757D1u, 0xF534DDC0u, 0xDB629599u, 0x3C439041u, 0xFE5163ABu, 0xDEBBC561u,
@@ -307,7 +308,16 @@ constexpr int clz64(std::uint64_t v) noexcept {  // v != 0
 // Finite |x| > 2^20: Payne-Hanek reduction (Payne & Hanek 1983; Muller, "Elementary Functions", ch. 11):
 // x = m * 2^s, the 224 bits of 2/pi that matter for (x * 2/pi) mod 4 are multiplied by m exactly (32-bit limbs,
 // so it runs on Cortex-M0+), and 128 fraction bits are kept; error below 2^-125 absolute in y + yy.
-constexpr reduced reduce_large(double x) noexcept {
+// The reduction's fraction as a 128-bit integer (fh, fl), normalised (top bit of fh set, value (fh 2^64 + fl)
+// 2^(scale - 64)), and the quadrant: the integer half of reduce_large, out of line so that its frame and the
+// floating-point half's do not add up (Cortex-M0+ stack).
+struct reduced_bits {
+  std::uint64_t fh, fl;
+  int scale;
+  int n;
+  bool fneg, neg, zero;
+};
+QORIENT_DETAIL_FLT_NOINLINE constexpr reduced_bits reduce_large_bits(double x) noexcept {
   const std::uint64_t b = to_bits(x);
   const bool neg = (b >> 63) != 0u;
   const int e = static_cast<int>((b >> 52) & 0x7ffu);
@@ -358,13 +368,22 @@ constexpr reduced reduce_large(double x) noexcept {
     fl = 0;
     scale -= 64;
   }
-  if (fh == 0u) return {0.0, 0.0, n & 3};  // cannot happen for a finite double (pi is irrational)
+  if (fh == 0u) return {0, 0, 0, n, false, neg, true};  // cannot happen for a finite double (pi is irrational)
   const int lz = clz64(fh);
   if (lz != 0) {
     fh = (fh << lz) | (fl >> (64 - lz));
     fl <<= lz;
     scale -= lz;
   }
+  return {fh, fl, scale, n, fneg, neg, false};
+}
+
+// The floating-point half: y + yy = the fraction times pi/2, with the quadrant's sign.
+QORIENT_DETAIL_FLT_NOINLINE constexpr reduced reduced_of_bits(const reduced_bits& rb) noexcept {
+  if (rb.zero) return {0.0, 0.0, rb.n & 3};
+  const std::uint64_t fh = rb.fh, fl = rb.fl;
+  const int scale = rb.scale;
+  int n = rb.n;
   // 53-bit integers to double from their 32-bit halves (exact; no 64-bit conversion call, whose stack is the
   // largest of libgcc's soft-float helpers on Cortex-M0+).
   auto u53 = [](std::uint64_t v) constexpr noexcept {
@@ -376,10 +395,11 @@ constexpr reduced reduce_large(double x) noexcept {
   const dd pr = two_prod(d1, pio2_hi);
   const double lo = pr.lo + (d1 * pio2_lo + d2 * pio2_hi);
   dd r = two_sum(pr.hi, lo);
-  if (fneg != neg) r = {-r.hi, -r.lo};
-  if (neg) n = -n;
+  if (rb.fneg != rb.neg) r = {-r.hi, -r.lo};
+  if (rb.neg) n = -n;
   return {r.hi, r.lo, n & 3};
 }
+constexpr reduced reduce_large(double x) noexcept { return reduced_of_bits(reduce_large_bits(x)); }
 
 constexpr reduced reduce(double x) noexcept {
   return fabs(x) <= 0x1p20 ? reduce_medium(x) : reduce_large(x);
