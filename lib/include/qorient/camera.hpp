@@ -212,9 +212,11 @@ constexpr result<vec3<T>> project(const mat4<T>& m, vec3<T> p) noexcept {
 }
 
 namespace detail {
-// General 4x4 inverse by cofactors (Laplace expansion by 2x2 minors of the top and bottom row pairs).
+// General 4x4 inverse by cofactors (Laplace expansion by 2x2 minors of the top and bottom row pairs): the adjugate
+// and the determinant, then adj / det. Both steps out of line on ARMv6-M (QORIENT_DETAIL_M0_NOINLINE: their
+// 64-bit temporaries and the division's call would otherwise share one large stack frame); the same operations.
 template <typename T>
-constexpr result<mat4<T>> inverse_general(const mat4<T>& a) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr T adjugate_det(const mat4<T>& a, mat4<T>& adj) noexcept {
   auto e = [&a](std::size_t r, std::size_t c) { return a(r, c); };
   const T s0 = sp2(e(0, 0), e(1, 1), -e(1, 0), e(0, 1)), s1 = sp2(e(0, 0), e(1, 2), -e(1, 0), e(0, 2));
   const T s2 = sp2(e(0, 0), e(1, 3), -e(1, 0), e(0, 3)), s3 = sp2(e(0, 1), e(1, 2), -e(1, 1), e(0, 2));
@@ -222,27 +224,43 @@ constexpr result<mat4<T>> inverse_general(const mat4<T>& a) noexcept {
   const T c5 = sp2(e(2, 2), e(3, 3), -e(3, 2), e(2, 3)), c4 = sp2(e(2, 1), e(3, 3), -e(3, 1), e(2, 3));
   const T c3 = sp2(e(2, 1), e(3, 2), -e(3, 1), e(2, 2)), c2 = sp2(e(2, 0), e(3, 3), -e(3, 0), e(2, 3));
   const T c1 = sp2(e(2, 0), e(3, 2), -e(3, 0), e(2, 2)), c0 = sp2(e(2, 0), e(3, 1), -e(3, 0), e(2, 1));
-  const T det = sum_products(s0, c5, -s1, c4, s2, c3, s3, c2, -s4, c1, s5, c0);
-  if (!(det != T(0)) || !isfinite(det)) return {mat4<T>::identity(), status::zero_length};
-  const T adj[16] = {
-      sp3(e(1, 1), c5, -e(1, 2), c4, e(1, 3), c3),  sp3(-e(0, 1), c5, e(0, 2), c4, -e(0, 3), c3),
-      sp3(e(3, 1), s5, -e(3, 2), s4, e(3, 3), s3),  sp3(-e(2, 1), s5, e(2, 2), s4, -e(2, 3), s3),
-      sp3(-e(1, 0), c5, e(1, 2), c2, -e(1, 3), c1), sp3(e(0, 0), c5, -e(0, 2), c2, e(0, 3), c1),
-      sp3(-e(3, 0), s5, e(3, 2), s2, -e(3, 3), s1), sp3(e(2, 0), s5, -e(2, 2), s2, e(2, 3), s1),
-      sp3(e(1, 0), c4, -e(1, 1), c2, e(1, 3), c0),  sp3(-e(0, 0), c4, e(0, 1), c2, -e(0, 3), c0),
-      sp3(e(3, 0), s4, -e(3, 1), s2, e(3, 3), s0),  sp3(-e(2, 0), s4, e(2, 1), s2, -e(2, 3), s0),
-      sp3(-e(1, 0), c3, e(1, 1), c1, -e(1, 2), c0), sp3(e(0, 0), c3, -e(0, 1), c1, e(0, 2), c0),
-      sp3(-e(3, 0), s3, e(3, 1), s1, -e(3, 2), s0), sp3(e(2, 0), s3, -e(2, 1), s1, e(2, 2), s0)};
-  mat4<T> r{};
-  for (std::size_t i = 0; i < 4; ++i)
-    for (std::size_t j = 0; j < 4; ++j) {
-      if constexpr (fixed_v<T>) {
-        r(i, j) = adj[4 * i + j] / det;
-      } else {
-        r(i, j) = adj[4 * i + j] * (T(1) / det);
-      }
+  // The adjugate, adj(i, j) = cofactor (j, i), written in place (no 16-entry temporary).
+  adj(0, 0) = sp3(e(1, 1), c5, -e(1, 2), c4, e(1, 3), c3);
+  adj(0, 1) = sp3(-e(0, 1), c5, e(0, 2), c4, -e(0, 3), c3);
+  adj(0, 2) = sp3(e(3, 1), s5, -e(3, 2), s4, e(3, 3), s3);
+  adj(0, 3) = sp3(-e(2, 1), s5, e(2, 2), s4, -e(2, 3), s3);
+  adj(1, 0) = sp3(-e(1, 0), c5, e(1, 2), c2, -e(1, 3), c1);
+  adj(1, 1) = sp3(e(0, 0), c5, -e(0, 2), c2, e(0, 3), c1);
+  adj(1, 2) = sp3(-e(3, 0), s5, e(3, 2), s2, -e(3, 3), s1);
+  adj(1, 3) = sp3(e(2, 0), s5, -e(2, 2), s2, e(2, 3), s1);
+  adj(2, 0) = sp3(e(1, 0), c4, -e(1, 1), c2, e(1, 3), c0);
+  adj(2, 1) = sp3(-e(0, 0), c4, e(0, 1), c2, -e(0, 3), c0);
+  adj(2, 2) = sp3(e(3, 0), s4, -e(3, 1), s2, e(3, 3), s0);
+  adj(2, 3) = sp3(-e(2, 0), s4, e(2, 1), s2, -e(2, 3), s0);
+  adj(3, 0) = sp3(-e(1, 0), c3, e(1, 1), c1, -e(1, 2), c0);
+  adj(3, 1) = sp3(e(0, 0), c3, -e(0, 1), c1, e(0, 2), c0);
+  adj(3, 2) = sp3(-e(3, 0), s3, e(3, 1), s1, -e(3, 2), s0);
+  adj(3, 3) = sp3(e(2, 0), s3, -e(2, 1), s1, e(2, 2), s0);
+  return sum_products(s0, c5, -s1, c4, s2, c3, s3, c2, -s4, c1, s5, c0);
+}
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void divide_all(mat4<T>& r, T det) noexcept {
+  for (std::size_t i = 0; i < 16; ++i) {
+    if constexpr (fixed_v<T>) {
+      r.m[i] = r.m[i] / det;
+    } else {
+      r.m[i] = r.m[i] * (T(1) / det);
     }
-  return {r, status::ok};
+  }
+}
+template <typename T>
+constexpr result<mat4<T>> inverse_general(const mat4<T>& a) noexcept {
+  result<mat4<T>> out{mat4<T>::identity(), status::zero_length};
+  const T det = adjugate_det(a, out.value);
+  if (!(det != T(0)) || !isfinite(det)) return {mat4<T>::identity(), status::zero_length};
+  divide_all(out.value, det);
+  out.code = status::ok;
+  return out;
 }
 }  // namespace detail
 

@@ -122,24 +122,45 @@ constexpr bool is_rotation(const mat3<T>& a, T tol) noexcept {
 // Status not_rotation (value: identity) when a column is zero, c0 and c1 are parallel, or the input is not finite;
 // a matrix with det < 0 is a reflection and is also rejected (not_rotation). Asserted: a rotation drifted by up to
 // 1e-3 per entry comes back within 4e-3 of it and is_rotation to 16 units (tests/lib/mat_test.cpp).
+namespace detail {
+// The steps of orthonormalize: out of line on ARMv6-M, where the inlined normalisations would otherwise share one
+// large stack frame (docs/firmware.md, stack); the compiler's choice elsewhere (the same operations either way).
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr result<vec3<T>> ortho_unit(const vec3<T>& v) noexcept {
+  return normalize(v);
+}
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr bool ortho_positive(const mat3<T>& a) noexcept {
+  return determinant(a) > T(0);
+}
+// One symmetric Gram-Schmidt pass on the unit n0, n1; false when they are orthogonal to epsilon already.
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr bool ortho_pass(result<vec3<T>>& n0, result<vec3<T>>& n1) noexcept {
+  const T he = dot(n0.value, n1.value) * scalar_traits<T>::from(0.5);
+  if (abs(he) <= scalar_traits<T>::epsilon()) return false;
+  const vec3<T> c0 = n0.value - n1.value * he;
+  const vec3<T> c1 = n1.value - n0.value * he;
+  n0 = ortho_unit(c0);
+  n1 = ortho_unit(c1);
+  return true;
+}
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr result<vec3<T>> ortho_third(const vec3<T>& c0, const vec3<T>& c1) noexcept {
+  return normalize(cross(c0, c1));
+}
+}  // namespace detail
+
 template <typename T>
 constexpr result<mat3<T>> orthonormalize(const mat3<T>& a) noexcept {
   const result<mat3<T>> fail{mat3<T>::identity(), status::not_rotation};
-  if (!(determinant(a) > T(0))) return fail;
-  const T half = scalar_traits<T>::from(0.5);
-  result<vec3<T>> n0 = normalize(a.col(0));
-  result<vec3<T>> n1 = normalize(a.col(1));
-  for (int pass = 0; pass < 4 && n0.ok() && n1.ok(); ++pass) {
-    const T he = dot(n0.value, n1.value) * half;
-    if (abs(he) <= scalar_traits<T>::epsilon()) break;
-    const vec3<T> c0 = n0.value - n1.value * he;
-    const vec3<T> c1 = n1.value - n0.value * he;
-    n0 = normalize(c0);
-    n1 = normalize(c1);
-  }
+  if (!detail::ortho_positive(a)) return fail;
+  result<vec3<T>> n0 = detail::ortho_unit(a.col(0));
+  result<vec3<T>> n1 = detail::ortho_unit(a.col(1));
+  for (int pass = 0; pass < 4 && n0.ok() && n1.ok(); ++pass)
+    if (!detail::ortho_pass(n0, n1)) break;
   if (!n0.ok() || !n1.ok()) return fail;
   const vec3<T> c0 = n0.value, c1 = n1.value;
-  const result<vec3<T>> n2 = normalize(cross(c0, c1));
+  const result<vec3<T>> n2 = detail::ortho_third(c0, c1);
   if (!n2.ok()) return fail;
   return {mat3<T>::from_cols(c0, c1, n2.value), status::ok};
 }

@@ -24,6 +24,13 @@
 #define QORIENT_DETAIL_NOINLINE
 #define QORIENT_DETAIL_UNROLL
 #endif
+// Out of line on ARMv6-M (Cortex-M0/M0+) only: for functions whose 64-bit (or soft-float) temporaries would
+// otherwise enlarge every caller's stack frame there (docs/firmware.md, stack); the compiler's choice elsewhere.
+#if defined(__ARM_ARCH_6M__)
+#define QORIENT_DETAIL_M0_NOINLINE QORIENT_DETAIL_NOINLINE
+#else
+#define QORIENT_DETAIL_M0_NOINLINE
+#endif
 
 namespace qorient {
 namespace detail {
