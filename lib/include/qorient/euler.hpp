@@ -107,6 +107,16 @@ constexpr quat<T> axis_quat(unsigned axis, angle_t<T> theta) noexcept {
 
 }  // namespace detail
 
+namespace detail {
+// a b c: out of line on ARMv6-M (the products' 64-bit sums would otherwise share a frame with the three axis
+// rotations and their sincos).
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr quat<T> euler_compose(const quat<T>& a, const quat<T>& b,
+                                                           const quat<T>& c) noexcept {
+  return a * b * c;
+}
+}  // namespace detail
+
 // The unit quaternion of Euler angles (see the header comment for the sequence and frame conventions).
 // Fixed: three half-angle sincos (<= 1 LSB each) and two products (<= 0.5 LSB each); asserted within 4 LSB
 // (float 4 x 4e-7) of the long double product of the axis rotations (tests/lib/euler_test.cpp).
@@ -116,7 +126,7 @@ constexpr quat<T> from_euler(euler_angles<T> a, euler_sequence seq, euler_frame 
   const quat<T> q1 = detail::axis_quat<T>(ax.i, a.first);
   const quat<T> q2 = detail::axis_quat<T>(ax.j, a.second);
   const quat<T> q3 = detail::axis_quat<T>(ax.k, a.third);
-  return frame == euler_frame::intrinsic ? q1 * q2 * q3 : q3 * q2 * q1;
+  return frame == euler_frame::intrinsic ? detail::euler_compose(q1, q2, q3) : detail::euler_compose(q3, q2, q1);
 }
 
 // The rotation matrix of Euler angles: to_mat3(from_euler(a, seq, frame)).
