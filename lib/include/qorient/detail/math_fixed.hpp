@@ -309,6 +309,38 @@ constexpr sincos_q62 sincos_core(i64 x_raw, unsigned frac) noexcept {
   }
 }
 
+// floor(n / d) for n < d 2^32 (the quotient fits 32 bits), d != 0. On 32-bit ARM, where a 64-bit division is a
+// libgcc call (__aeabi_uldivmod, slow, and the deepest stack of the fixed-point math on Cortex-M0+), by schoolbook
+// division in two 16-bit digits (Knuth, TAOCP vol. 2, 4.3.1, algorithm D, with a normalised divisor): two 32-bit
+// divisions (UDIV on ARMv7-M) and at most two corrections each. Elsewhere the plain division. The same quotient.
+constexpr std::uint32_t udiv_64_32(u64 n, std::uint32_t d) noexcept {
+#if defined(__arm__)
+  using u32 = std::uint32_t;
+  const unsigned s = clz32(d);
+  const u32 v = d << s;  // top bit set
+  const u32 vh = v >> 16, vl = v & 0xffffu;
+  const u64 ns = n << s;  // n < d 2^32: no bits lost
+  const u32 hi = static_cast<u32>(ns >> 32), lo = static_cast<u32>(ns);
+  // one quotient digit of (r 2^16 + next) / v, r < v: the estimate from the top digits, corrected
+  auto digit = [vh, vl, v](u32 r, u32 next, u32* rem) constexpr noexcept -> u32 {
+    u32 q = r / vh, rh = r - q * vh;
+    while (q > 0xffffu || q * vl > ((rh << 16) | next)) {
+      --q;
+      rh += vh;
+      if (rh > 0xffffu) break;
+    }
+    *rem = (r << 16) + next - q * v;  // modulo 2^32: the true remainder is below v
+    return q;
+  };
+  u32 r1 = 0, r0 = 0;
+  const u32 q1 = digit(hi, lo >> 16, &r1);
+  const u32 q0 = digit(r1, lo & 0xffffu, &r0);
+  return (q1 << 16) | q0;
+#else
+  return static_cast<std::uint32_t>(n / d);
+#endif
+}
+
 // atan(ay / ax) for 0 <= ay, ax <= 2^31 (not both 0), Q61, in [0, pi/2], absolute error below 2^-32.
 // Octant reduction, one rounded division t = ay / ax (Q32, t <= 1), then atan(t) = atan(k/16) + P_k(h) with k/16
 // the nearest sixteenth, |h| <= 1/32 and P_k the degree-6 Taylor polynomial at k/16 (truncation < 2^-35).
@@ -320,7 +352,8 @@ constexpr i64 atan2_core(u64 ay, u64 ax) noexcept {
     ax = t;
   }
   if (ay == 0) return swap ? k_pi_q61 / 2 : 0;  // k_pi_q61 is even: pi/2 in Q61 exactly as rounded
-  const u64 t = ((ay << 32) + ax / 2) / ax;     // Q32 in [0, 2^32]
+  const u64 t = ay == ax ? u64(1) << 32           // Q32 in [0, 2^32]
+                          : udiv_64_32((ay << 32) + ax / 2, static_cast<std::uint32_t>(ax));
   const u64 k = (t + (u64(1) << 27)) >> 28;     // 0..16
   const i64 h = static_cast<i64>(t) - static_cast<i64>(k << 28);
   const i64* c = k_atan_taylor_q32[k];
