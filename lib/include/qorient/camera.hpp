@@ -280,16 +280,26 @@ constexpr result<vec3<T>> unproject(const mat4<T>& m, vec3<T> ndc) noexcept {
 // heading theta still fixes right = (cos theta, 0, -sin theta)). roll turns the camera about its view axis
 // (positive: counter-clockwise as seen by the camera's viewer looking down -z, the image turns clockwise).
 // Angles in radians (angle_t<T>); any radius (0: the camera sits on the target).
+namespace detail {
+// The orbit camera's view from the sines and cosines of its angles: out of line on ARMv6-M (the vector products'
+// 64-bit temporaries would otherwise share a frame with the three sincos calls).
 template <typename T>
-constexpr mat4<T> orbit(vec3<T> target, T radius, angle_t<T> theta, angle_t<T> phi, angle_t<T> roll) noexcept {
-  const sin_cos<T> a = sincos_as<T>(theta), e = sincos_as<T>(phi), r = sincos_as<T>(roll);
+QORIENT_DETAIL_M0_NOINLINE constexpr mat4<T> orbit_view(const vec3<T>& target, T radius, const sin_cos<T>& a,
+                                                        const sin_cos<T>& e, const sin_cos<T>& r) noexcept {
   const vec3<T> right{a.cos, T(0), -a.sin};
   const vec3<T> up{-(e.sin * a.sin), e.cos, -(e.sin * a.cos)};
   const vec3<T> back{e.cos * a.sin, e.sin, e.cos * a.cos};
   const vec3<T> s = right * r.cos + up * r.sin;
   const vec3<T> u = up * r.cos - right * r.sin;
   const vec3<T> eye = target + back * radius;
-  return detail::view_from_axes(s, u, back, eye);
+  return view_from_axes(s, u, back, eye);
+}
+}  // namespace detail
+
+template <typename T>
+constexpr mat4<T> orbit(vec3<T> target, T radius, angle_t<T> theta, angle_t<T> phi, angle_t<T> roll) noexcept {
+  const sin_cos<T> a = sincos_as<T>(theta), e = sincos_as<T>(phi), r = sincos_as<T>(roll);
+  return detail::orbit_view(target, radius, a, e, r);
 }
 template <typename T>
 constexpr mat4<T> orbit(vec3<T> target, T radius, angle_t<T> theta, angle_t<T> phi) noexcept {
