@@ -49,10 +49,11 @@ struct quat {
   constexpr vec3<T> vec() const noexcept { return {x, y, z}; }
 
   // Hamilton product: (w1 w2 - s1.s2, w1 s2 + w2 s1 + s1 x s2). Fixed: each component the exact sum of its four
-  // products rounded once (ties away from zero), saturating, for every input: plain 64-bit sums (32-bit for 16-bit
-  // storage) when |b|_1 < 4 (detail::quat_mul_raw_fast: every unit b), sum_products beyond. Float/double: the
-  // grouping below (the SIMD scheme of detail::quat_mul_v4f, used for float at run time). Worst error for unit
-  // inputs: float 1.1e-7, double 2.1e-16, fixed 0.5 LSB (measured).
+  // products rounded once (ties away from zero), saturating, for every input: the sums modulo 2^64 (2^32 for 16-bit
+  // storage) of detail::quat_mul_raw_fast when the results fit and |b.w| <= 2^(n-2) (every unit b), the sums with
+  // overflow tracking of detail::quat_mul_exact otherwise. Float/double: the grouping below (the SIMD scheme of
+  // detail::quat_mul_v4f, used for float at run time). Worst error for unit inputs: float 1.1e-7, double 2.1e-16,
+  // fixed 0.5 LSB (measured).
   friend constexpr quat operator*(quat a, quat b) noexcept {
     if constexpr (detail::fixed_v<T>) {
       using S = typename detail::fixed_info<T>::storage;
@@ -62,7 +63,8 @@ struct quat {
                                                                       {b.w.raw(), b.x.raw(), b.y.raw(), b.z.raw()}, &r))
           return {T::from_raw(r.w), T::from_raw(r.x), T::from_raw(r.y), T::from_raw(r.z)};
       }
-      return detail::quat_mul_exact(a, b);
+      const quat ca = a, cb = b;  // (copied here, in the rare branch: the fast path keeps a and b in registers)
+      return detail::quat_mul_exact(ca, cb);
     } else {
 #if defined(QORIENT_DETAIL_VECTOR_EXT)
       if constexpr (std::is_same<T, float>::value) {
