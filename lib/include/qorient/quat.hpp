@@ -57,6 +57,14 @@ struct quat {
   friend constexpr quat operator*(quat a, quat b) noexcept {
     if constexpr (detail::fixed_v<T>) {
       using S = typename detail::fixed_info<T>::storage;
+#if defined(__ARM_ARCH_6M__)
+      if constexpr (sizeof(S) == 4) {  // (the fast path out of line there: detail::qmul::mul_halves)
+        detail::quat_raw<S> r{};
+        if (detail::qmul::mul_halves<detail::fixed_info<T>::frac>(a, b, &r))
+          return {T::from_raw(r.w), T::from_raw(r.x), T::from_raw(r.y), T::from_raw(r.z)};
+        return detail::quat_mul_exact(a, b);
+      }
+#endif
       if constexpr (sizeof(S) == 2 || sizeof(S) == 4) {
         detail::quat_raw<S> r{};
         if (detail::quat_mul_raw_fast<S, detail::fixed_info<T>::frac>({a.w.raw(), a.x.raw(), a.y.raw(), a.z.raw()},

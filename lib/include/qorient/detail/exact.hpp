@@ -63,7 +63,8 @@ constexpr T sp4(T a0, T b0, T a1, T b1, T a2, T b2, T a3, T b3) noexcept {
 // The fixed Hamilton product a * b on the raw integers, for operator* of quat.hpp: the same bits as quat_mul_exact
 // (each component the exact sum of its four products, rounded once, ties away from zero) whenever they fit the
 // storage. The sums are formed modulo 2^(2n) (n the storage bits: 32-bit sums for 16-bit storage, 64-bit for
-// 32-bit) with 12 or 16 multiplications depending on the target, and a rounded sum is accepted when it fits n bits.
+// 32-bit) from 16 products (12 with sums_cd; ARMv6-M builds each 32-bit one from four 16-bit ones), and a rounded
+// sum is accepted when it fits n bits.
 // Returns false (the caller takes quat_mul_exact, which saturates) when one does not, and when b.w is outside
 // [-2^(n-2), 2^(n-2)] ((-2^(n-2), 2^(n-2)] for 16-bit storage: one compare less on ARMv6-M); unit b always passes.
 // Why an accepted sum is exact: with M = 2^(n-1) a product of two raw values lies in [-M(M-1), M^2]; b.w enters
@@ -221,6 +222,25 @@ QORIENT_DETAIL_INLINE constexpr bool bw_in_range(S bw) noexcept {
     return v + (u32(1) << (n - 2)) <= (u32(1) << (n - 1));
   }
 }
+#if defined(__ARM_ARCH_6M__)
+// The product for 32-bit storage on ARMv6-M, out of line and reading quat<T> (or quat_raw) operands in place: its
+// 16 halves and accumulators spill, and that frame must not add to the caller's, which calls quat_mul_exact next
+// when this returns false (the 512-byte stack promise on M0+).
+constexpr std::int32_t raw_of(std::int32_t v) noexcept { return v; }
+template <typename T>
+constexpr auto raw_of(T v) noexcept -> decltype(v.raw()) {
+  return v.raw();
+}
+template <unsigned F, typename Q>
+QORIENT_DETAIL_NOINLINE constexpr bool mul_halves(const Q& qa, const Q& qb, quat_raw<std::int32_t>* out) noexcept {
+  if (!bw_in_range(raw_of(qb.w))) return false;
+  const quat_raw<std::int32_t> a{raw_of(qa.w), raw_of(qa.x), raw_of(qa.y), raw_of(qa.z)};
+  const quat_raw<std::int32_t> b{raw_of(qb.w), raw_of(qb.x), raw_of(qb.y), raw_of(qb.z)};
+  u64 r[4] = {};
+  sums_halves(a, b, r);
+  return narrow4_hl<F>(r, out);
+}
+#endif
 }  // namespace qmul
 
 template <typename S, unsigned F>
@@ -231,8 +251,7 @@ QORIENT_DETAIL_INLINE constexpr bool quat_mul_raw_fast(quat_raw<S> a, quat_raw<S
   qmul::wide_t<S> r[4] = {};
   if constexpr (sizeof(S) == 4) {
 #if defined(__ARM_ARCH_6M__)
-    qmul::sums_halves(a, b, r);
-    return qmul::narrow4_hl<F>(r, out);
+    return qmul::mul_halves<F>(a, b, out);  // (operator* calls it with the quat<T> operands)
 #elif defined(__arm__)
     if (!qmul::sums_neg(a, b, r)) return false;  // SMULL + 3 SMLAL per component
     return qmul::narrow4_hl<F>(r, out);
