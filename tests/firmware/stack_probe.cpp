@@ -12,41 +12,19 @@ using namespace qorient;
 
 template <typename T>
 struct in {
-  static quat<T> q, r;
-  static vec3<T> v, w;
-  static mat3<T> m;
-  static mat4<T> a, b;
-  static T s;
-  static angle_t<T> th;
-  static euler_angles<T> e;
+  inline static quat<T> q{}, r{};
+  inline static vec3<T> v{}, w{};
+  inline static mat3<T> m{};
+  inline static mat4<T> a{}, b{};
+  inline static T s{};
+  inline static angle_t<T> th{};
+  inline static euler_angles<T> e{};
 };
-template <typename T>
-quat<T> in<T>::q;
-template <typename T>
-quat<T> in<T>::r;
-template <typename T>
-vec3<T> in<T>::v;
-template <typename T>
-vec3<T> in<T>::w;
-template <typename T>
-mat3<T> in<T>::m;
-template <typename T>
-mat4<T> in<T>::a;
-template <typename T>
-mat4<T> in<T>::b;
-template <typename T>
-T in<T>::s;
-template <typename T>
-angle_t<T> in<T>::th;
-template <typename T>
-euler_angles<T> in<T>::e;
 
 template <typename X>
 struct out {
-  static X x;
+  inline static X x{};
 };
-template <typename X>
-X out<X>::x;
 template <typename X>
 void put(const X& x) {
   out<X>::x = x;

@@ -82,27 +82,20 @@ constexpr vec3<T> any_orthogonal(vec3<T> u) noexcept {
   return normalize(cross(u, e)).value;
 }
 
-// SVD of a 3x3 matrix by one-sided Jacobi: columns of B = A V made orthogonal; singular values sorted decreasing;
-// U completed to a right-handed... orthonormal frame where rank < 3. Returns the sweeps used.
 // The stages of the decompositions: out of line on ARMv6-M (Cortex-M0/M0+), so that the 64-bit temporaries of each
 // step do not pile up in one stack frame there, and results are written in place rather than returned through
 // copies (the stack promise of docs/firmware.md); the compiler's choice elsewhere. The same operations either way.
-#if defined(__ARM_ARCH_6M__)
-#define QORIENT_DETAIL_POLAR_STAGE QORIENT_DETAIL_NOINLINE
-#else
-#define QORIENT_DETAIL_POLAR_STAGE
-#endif
 
 // One Jacobi rotation of the column pair (bp, bq) making them orthogonal, applied to (vp, vq) too; false when the
 // pair is already orthogonal to rounding.
 template <typename T>
-QORIENT_DETAIL_POLAR_STAGE constexpr void svd_gram(const vec3<T>& bp, const vec3<T>& bq, T (&g)[3]) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void svd_gram(const vec3<T>& bp, const vec3<T>& bq, T (&g)[3]) noexcept {
   g[0] = squared_norm(bp);
   g[1] = squared_norm(bq);
   g[2] = dot(bp, bq);
 }
 template <typename T>
-QORIENT_DETAIL_POLAR_STAGE constexpr void svd_apply(vec3<T>& bp, vec3<T>& bq, vec3<T>& vp, vec3<T>& vq,
+QORIENT_DETAIL_M0_NOINLINE constexpr void svd_apply(vec3<T>& bp, vec3<T>& bq, vec3<T>& vp, vec3<T>& vq,
                                                     const sin_cos<T>& r) noexcept {
   const vec3<T> p = bp, q = bq, u = vp, w = vq;
   bp = {sp2(r.cos, p.x, -r.sin, q.x), sp2(r.cos, p.y, -r.sin, q.y), sp2(r.cos, p.z, -r.sin, q.z)};
@@ -111,7 +104,7 @@ QORIENT_DETAIL_POLAR_STAGE constexpr void svd_apply(vec3<T>& bp, vec3<T>& bq, ve
   vq = {sp2(r.sin, u.x, r.cos, w.x), sp2(r.sin, u.y, r.cos, w.y), sp2(r.sin, u.z, r.cos, w.z)};
 }
 template <typename T>
-QORIENT_DETAIL_POLAR_STAGE constexpr bool svd_rotate(vec3<T>& bp, vec3<T>& bq, vec3<T>& vp, vec3<T>& vq) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr bool svd_rotate(vec3<T>& bp, vec3<T>& bq, vec3<T>& vp, vec3<T>& vq) noexcept {
   T g[3] = {};
   svd_gram(bp, bq, g);
   if (jacobi_negligible(g[0], g[1], g[2])) return false;
@@ -132,7 +125,7 @@ template <typename T>
 constexpr svd_info svd_finish(vec3<T> (&b)[3], vec3<T> (&w)[3], int sweep, mat3<T>& u, mat3<T>& v,
                               T (&d)[3]) noexcept;
 template <typename T>
-QORIENT_DETAIL_POLAR_STAGE constexpr svd_info svd(mat3<T>& u, mat3<T>& v, T (&d)[3]) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr svd_info svd(mat3<T>& u, mat3<T>& v, T (&d)[3]) noexcept {
   vec3<T> b[3] = {u.col(0), u.col(1), u.col(2)};
   vec3<T> w[3] = {vec3<T>::unit_x(), vec3<T>::unit_y(), vec3<T>::unit_z()};
   int sweep = 0;
@@ -148,12 +141,12 @@ QORIENT_DETAIL_POLAR_STAGE constexpr svd_info svd(mat3<T>& u, mat3<T>& v, T (&d)
   return svd_finish(b, w, sweep, u, v, d);
 }
 template <typename T>
-QORIENT_DETAIL_POLAR_STAGE constexpr T column_norm(const vec3<T>& x) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr T column_norm(const vec3<T>& x) noexcept {
   return norm(x);
 }
 // The first `rank` columns normalised, the others completing a right-handed orthonormal frame (identity: rank 0).
 template <typename T>
-QORIENT_DETAIL_POLAR_STAGE constexpr void complete_frame(vec3<T> (&b)[3], int rank) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void complete_frame(vec3<T> (&b)[3], int rank) noexcept {
   for (int i = 0; i < 3; ++i) b[i] = i < rank ? normalize(b[i]).value : vec3<T>{};
   if (rank == 0) b[0] = vec3<T>::unit_x(), b[1] = vec3<T>::unit_y(), b[2] = vec3<T>::unit_z();
   if (rank == 1) b[1] = any_orthogonal(b[0]);
@@ -161,7 +154,7 @@ QORIENT_DETAIL_POLAR_STAGE constexpr void complete_frame(vec3<T> (&b)[3], int ra
 }
 // The end of svd: singular values sorted, rank, U = the normalised columns of B completed to a proper frame.
 template <typename T>
-QORIENT_DETAIL_POLAR_STAGE constexpr svd_info svd_finish(vec3<T> (&b)[3], vec3<T> (&w)[3], int sweep, mat3<T>& u,
+QORIENT_DETAIL_M0_NOINLINE constexpr svd_info svd_finish(vec3<T> (&b)[3], vec3<T> (&w)[3], int sweep, mat3<T>& u,
                                                          mat3<T>& v, T (&d)[3]) noexcept {
   T* s = d;
   for (int i = 0; i < 3; ++i) s[i] = column_norm(b[i]);
@@ -211,7 +204,7 @@ struct polar_info {
 
 // R = U V^T, S = V D V^T from U (in r) and V (in s).
 template <typename W>
-QORIENT_DETAIL_POLAR_STAGE constexpr void polar_from_uv(mat3<W>& r, mat3<W>& s, const W (&d)[3]) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void polar_from_uv(mat3<W>& r, mat3<W>& s, const W (&d)[3]) noexcept {
   const mat3<W> rot = r * transpose(s);
   s = vdvt(s, d);
   r = rot;
@@ -219,7 +212,7 @@ QORIENT_DETAIL_POLAR_STAGE constexpr void polar_from_uv(mat3<W>& r, mat3<W>& s, 
 
 // The SVD method in place: A in s on entry; R in r, S in s on return.
 template <typename W>
-QORIENT_DETAIL_POLAR_STAGE constexpr polar_info polar_from_svd(mat3<W>& r, mat3<W>& s) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_from_svd(mat3<W>& r, mat3<W>& s) noexcept {
   r = s;
   W d[3] = {};
   const svd_info si = svd(r, s, d);
@@ -241,7 +234,7 @@ QORIENT_DETAIL_POLAR_STAGE constexpr polar_info polar_from_svd(mat3<W>& r, mat3<
 // One scaled Newton step R <- (g R + R^-T / g) / 2 in place; false (R unchanged) when R is singular. *change: the
 // largest |update| of an entry.
 template <typename W>
-QORIENT_DETAIL_POLAR_STAGE constexpr bool newton_step(mat3<W>& r, bool scaled, W* change) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr bool newton_step(mat3<W>& r, bool scaled, W* change) noexcept {
   const W det = determinant(r);
   if (!(det != W(0))) return false;
   mat3<W> inv_t = transpose(adjugate(r));  // R^-T = cof / det
@@ -266,14 +259,14 @@ QORIENT_DETAIL_POLAR_STAGE constexpr bool newton_step(mat3<W>& r, bool scaled, W
 
 // S = sym(R^T A) in place (A in s).
 template <typename W>
-QORIENT_DETAIL_POLAR_STAGE constexpr void polar_stretch(const mat3<W>& r, mat3<W>& s) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void polar_stretch(const mat3<W>& r, mat3<W>& s) noexcept {
   s = symmetric_part(transpose(r) * s);
 }
 
 // det A < 0: R is orthogonal with det -1. R = R H, S' = H S with H = I - 2 v v^T, v the eigenvector of S's smallest
 // eigenvalue: the nearest proper rotation, A = R S' still.
 template <typename W>
-QORIENT_DETAIL_POLAR_STAGE constexpr vec3<W> smallest_eigenvector(const mat3<W>& s) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr vec3<W> smallest_eigenvector(const mat3<W>& s) noexcept {
   W m[3][3] = {};
   for (unsigned i = 0; i < 3; ++i)
     for (unsigned j = 0; j < 3; ++j) m[i][j] = s(i, j);
@@ -285,7 +278,7 @@ QORIENT_DETAIL_POLAR_STAGE constexpr vec3<W> smallest_eigenvector(const mat3<W>&
   return {vv[0][lo], vv[1][lo], vv[2][lo]};
 }
 template <typename W>
-QORIENT_DETAIL_POLAR_STAGE constexpr void householder_apply(mat3<W>& r, mat3<W>& s, const vec3<W>& v) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void householder_apply(mat3<W>& r, mat3<W>& s, const vec3<W>& v) noexcept {
   mat3<W> h = mat3<W>::identity();
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) h(i, j) = h(i, j) - W(2) * v[i] * v[j];
@@ -293,7 +286,7 @@ QORIENT_DETAIL_POLAR_STAGE constexpr void householder_apply(mat3<W>& r, mat3<W>&
   s = symmetric_part(h * s);
 }
 template <typename W>
-QORIENT_DETAIL_POLAR_STAGE constexpr void polar_reflect(mat3<W>& r, mat3<W>& s) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void polar_reflect(mat3<W>& r, mat3<W>& s) noexcept {
   householder_apply(r, s, smallest_eigenvector(s));
 }
 
@@ -303,13 +296,13 @@ QORIENT_DETAIL_POLAR_STAGE constexpr void polar_reflect(mat3<W>& r, mat3<W>& s) 
 // det A, or 0 when A is numerically singular (|det| at the rounding level of the column-norm product, Hadamard's
 // bound).
 template <typename W>
-QORIENT_DETAIL_POLAR_STAGE constexpr W regular_determinant(const mat3<W>& a) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr W regular_determinant(const mat3<W>& a) noexcept {
   const W det = determinant(a);
   const W scale = norm(a.col(0)) * norm(a.col(1)) * norm(a.col(2));
   return abs(det) > scale * (scalar_traits<W>::epsilon() * W(16)) ? det : W(0);
 }
 template <typename W>
-QORIENT_DETAIL_POLAR_STAGE constexpr polar_info polar_newton(mat3<W>& r, mat3<W>& s) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_newton(mat3<W>& r, mat3<W>& s) noexcept {
   const W det0 = regular_determinant(s);
   const W eps = scalar_traits<W>::epsilon();
   if (!(det0 != W(0))) return {status::ok, 0};  // numerically singular: the SVD method
@@ -334,7 +327,7 @@ QORIENT_DETAIL_POLAR_STAGE constexpr polar_info polar_newton(mat3<W>& r, mat3<W>
 
 // Either method in place, in T (A in s on entry; R in r, S in s on return); float computes in double.
 template <typename T>
-QORIENT_DETAIL_POLAR_STAGE constexpr polar_info polar_run(mat3<T>& r, mat3<T>& s, bool newton) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_run(mat3<T>& r, mat3<T>& s, bool newton) noexcept {
   using W = interp_work_t<T>;
   if (!finite_mat(s)) {
     r = mat3<T>::identity();
@@ -359,7 +352,7 @@ QORIENT_DETAIL_POLAR_STAGE constexpr polar_info polar_run(mat3<T>& r, mat3<T>& s
 
 // The rotation of the polar decomposition of m's linear part as a quaternion (into q) and its stretch (into s).
 template <typename T>
-QORIENT_DETAIL_POLAR_STAGE constexpr status polar_parts(const mat4<T>& m, quat<T>& q, mat3<T>& s) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr status polar_parts(const mat4<T>& m, quat<T>& q, mat3<T>& s) noexcept {
   mat3<T> r{};
   s = linear(m);
   const status c = polar_run(r, s, true).code;
@@ -368,13 +361,13 @@ QORIENT_DETAIL_POLAR_STAGE constexpr status polar_parts(const mat4<T>& m, quat<T
 }
 
 template <typename T>
-QORIENT_DETAIL_POLAR_STAGE constexpr void slerp_into(quat<T>& q1, const quat<T>& q2, T t) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void slerp_into(quat<T>& q1, const quat<T>& q2, T t) noexcept {
   q1 = slerp(q1, q2, t);
 }
 
 // M(t) = [R(t) S(t), t(t)] from the slerped rotation q and the lerped stretches and translations, into out.
 template <typename T>
-QORIENT_DETAIL_POLAR_STAGE constexpr void affine_blend(const quat<T>& q, mat3<T>& s1, const mat3<T>& s2,
+QORIENT_DETAIL_M0_NOINLINE constexpr void affine_blend(const quat<T>& q, mat3<T>& s1, const mat3<T>& s2,
                                                        const mat4<T>& m1, const mat4<T>& m2, T t,
                                                        mat4<T>& out) noexcept {
   const T one = T(1);

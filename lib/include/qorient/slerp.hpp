@@ -65,18 +65,13 @@ constexpr quat<W> quat_cast(quat<T> q) noexcept {
 // The stages of slerp_arc. Out of line on ARMv6-M (Cortex-M0/M0+), so that the 64-bit temporaries of the norms,
 // the angle and the normalisation do not share one stack frame there (docs/firmware.md, stack); the compiler's
 // choice elsewhere (the same operations either way).
-#if defined(__ARM_ARCH_6M__)
-#define QORIENT_DETAIL_SLERP_STAGE QORIENT_DETAIL_NOINLINE
-#else
-#define QORIENT_DETAIL_SLERP_STAGE
-#endif
 
 // sin and cos, in fixed T, of 2 t phi with phi = atan2(nh, ng) in [0, pi/2] (nh, ng >= 0): phi from the Q61 atan
 // core (error < 2^-32), 2 t phi as one 128-bit product rounded to Q40 and wrapped into (-pi, pi] (the rounded 2 pi
 // adds < 2^-41 per turn), then rounded once to Q30 (|angle| < 2) or Q29 for the Q31 sine/cosine core. The angle so
 // carries ~0.5 LSB of q2_30 instead of the 2-3 LSB of a q3_29 atan2 result doubled and scaled by t.
 template <typename T>
-QORIENT_DETAIL_SLERP_STAGE constexpr sin_cos<T> arc_sincos_fixed(T nh, T ng, T t) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr sin_cos<T> arc_sincos_fixed(T nh, T ng, T t) noexcept {
   const u64 y = static_cast<u64>(nh.raw() < 0 ? 0 : nh.raw()), x = static_cast<u64>(ng.raw() < 0 ? 0 : ng.raw());
   if (y == 0 && x == 0) return {T(0), T(1)};
   const i64 phi61 = atan2_core(y, x);
@@ -104,11 +99,11 @@ struct arc_halves {
   T nh, ng;
 };
 template <typename T>
-QORIENT_DETAIL_SLERP_STAGE constexpr T arc_norm(const quat<T>& q) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr T arc_norm(const quat<T>& q) noexcept {
   return norm(q);
 }
 template <typename T>
-QORIENT_DETAIL_SLERP_STAGE constexpr arc_halves<T> arc_halves_of(const quat<T>& a, const quat<T>& b) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr arc_halves<T> arc_halves_of(const quat<T>& a, const quat<T>& b) noexcept {
   const T half = scalar_traits<T>::from(0.5);
   arc_halves<T> s{{sp2(a.w, half, -b.w, half), sp2(a.x, half, -b.x, half), sp2(a.y, half, -b.y, half),
                    sp2(a.z, half, -b.z, half)},
@@ -122,7 +117,7 @@ QORIENT_DETAIL_SLERP_STAGE constexpr arc_halves<T> arc_halves_of(const quat<T>& 
 }
 // The tangent at a towards b, |h|^2 g - |g|^2 h (length |h| |g| for unit a, b).
 template <typename T>
-QORIENT_DETAIL_SLERP_STAGE constexpr quat<T> arc_direction(const arc_halves<T>& s) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr quat<T> arc_direction(const arc_halves<T>& s) noexcept {
   const quat<T>& h = s.h;
   const quat<T>& g = s.g;
   const T hh = squared_norm(h), gg = squared_norm(g);
@@ -145,7 +140,7 @@ constexpr quat<T> arc_tangent(const quat<T>& u, const arc_halves<T>& s, const qu
 
 // cos a + sin e, each component one exact sum rounded once.
 template <typename T>
-QORIENT_DETAIL_SLERP_STAGE constexpr quat<T> arc_point(const sin_cos<T>& sc, const quat<T>& a,
+QORIENT_DETAIL_M0_NOINLINE constexpr quat<T> arc_point(const sin_cos<T>& sc, const quat<T>& a,
                                                        const quat<T>& e) noexcept {
   return {sp2(sc.cos, a.w, sc.sin, e.w), sp2(sc.cos, a.x, sc.sin, e.x), sp2(sc.cos, a.y, sc.sin, e.y),
           sp2(sc.cos, a.z, sc.sin, e.z)};
@@ -153,7 +148,7 @@ QORIENT_DETAIL_SLERP_STAGE constexpr quat<T> arc_point(const sin_cos<T>& sc, con
 
 // The arc from unit a towards unit b (not hemisphere-aligned here), at t (a stage: see arc_halves_of).
 template <typename T>
-QORIENT_DETAIL_SLERP_STAGE constexpr quat<T> slerp_arc(const quat<T>& a, const quat<T>& b, T t) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr quat<T> slerp_arc(const quat<T>& a, const quat<T>& b, T t) noexcept {
   const arc_halves<T> s = arc_halves_of(a, b);
   sin_cos<T> sc{};
   if constexpr (fixed_v<T>) {
@@ -397,11 +392,11 @@ constexpr quat<float> slerp_float(quat<float> qa, quat<float> qb, float t, bool 
 
 // Both ends normalised (zero: identity), the second flipped onto the requested arc (a stage: see arc_halves_of).
 template <typename T>
-QORIENT_DETAIL_SLERP_STAGE constexpr void align_ends(quat<T> (&q)[2], bool shortest) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void align_ends(quat<T> (&q)[2], bool shortest) noexcept {
   if ((dot(q[0], q[1]) < T(0)) == shortest) q[1] = -q[1];
 }
 template <typename T>
-QORIENT_DETAIL_SLERP_STAGE constexpr void slerp_ends(quat<T> (&q)[2], bool shortest) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void slerp_ends(quat<T> (&q)[2], bool shortest) noexcept {
   q[0] = unit_or_identity(q[0]);
   q[1] = unit_or_identity(q[1]);
   align_ends(q, shortest);

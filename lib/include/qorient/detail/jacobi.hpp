@@ -36,14 +36,10 @@ constexpr bool jacobi_negligible(T app, T aqq, T apq) noexcept {
 // One rotation of jacobi_eigen: zeroes a[p][q] (a J), accumulating J into v; false when a[p][q] was negligible.
 // Its steps are out of line on ARMv6-M (Cortex-M0/M0+), where their 64-bit temporaries would otherwise share one
 // stack frame under the angle's atan2 (docs/firmware.md); the compiler's choice elsewhere.
-#if defined(__ARM_ARCH_6M__)
-#define QORIENT_DETAIL_JACOBI_STAGE QORIENT_DETAIL_NOINLINE
-#else
-#define QORIENT_DETAIL_JACOBI_STAGE
-#endif
+
 // a J and v J for the rotation J = (c, s) in the plane (p, q), with a[p][q] zeroed.
 template <typename T, unsigned N>
-QORIENT_DETAIL_JACOBI_STAGE constexpr void jacobi_apply(T (&a)[N][N], T (&v)[N][N], unsigned p, unsigned q, T c,
+QORIENT_DETAIL_M0_NOINLINE constexpr void jacobi_apply(T (&a)[N][N], T (&v)[N][N], unsigned p, unsigned q, T c,
                                                         T s) noexcept {
   const T app = a[p][p], aqq = a[q][q], apq = a[p][q];
   for (unsigned k = 0; k < N; ++k) {  // A J (columns p, q)
@@ -64,7 +60,7 @@ QORIENT_DETAIL_JACOBI_STAGE constexpr void jacobi_apply(T (&a)[N][N], T (&v)[N][
   }
 }
 template <typename T, unsigned N>
-QORIENT_DETAIL_JACOBI_STAGE constexpr bool jacobi_rotate(T (&a)[N][N], T (&v)[N][N], unsigned p, unsigned q) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr bool jacobi_rotate(T (&a)[N][N], T (&v)[N][N], unsigned p, unsigned q) noexcept {
   if (jacobi_negligible(a[p][p], a[q][q], a[p][q])) {
     a[p][q] = a[q][p] = T(0);
     return false;
