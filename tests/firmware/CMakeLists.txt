@@ -27,11 +27,10 @@ if(NOT QORIENT_FIRMWARE)
   if(QORIENT_ARM_CXX)
     add_test(NAME fw_size_table COMMAND ${fw_dir}/size-table.sh ${PROJECT_SOURCE_DIR} ${QORIENT_ARM_CXX})
     set_tests_properties(fw_size_table PROPERTIES LABELS "firmware;freestanding" TIMEOUT 600)
-    # The 512-byte stack promise on M0+ is not met yet by every public function (docs/firmware.md lists them):
-    # the check is registered but disabled until it is, so CTest lists it as not run instead of hiding it. Run it
-    # by hand: tests/firmware/stack-table.sh .
+    # The 512-byte stack promise on M0+: every public function within it, except those listed with a ceiling in
+    # stack-over-512.txt (docs/firmware.md), which must not grow.
     add_test(NAME fw_stack_table COMMAND ${fw_dir}/stack-table.sh ${PROJECT_SOURCE_DIR} ${QORIENT_ARM_CXX})
-    set_tests_properties(fw_stack_table PROPERTIES LABELS "firmware;freestanding" TIMEOUT 600 DISABLED TRUE)
+    set_tests_properties(fw_stack_table PROPERTIES LABELS "firmware;freestanding" TIMEOUT 600)
   endif()
   return()
 endif()

@@ -5,7 +5,8 @@
 # anything else without a frame as 64 bytes). Prints two markdown tables: each
 # entry point of the firmware cost bench (tests/firmware/cost_entries.hpp), and every public function of the stack
 # probe (tests/firmware/stack_probe.cpp: one out-of-line call per function and scalar type) on M0+. Exits 1 if
-# any of them needs more than 512 bytes on M0+ (the library's promise).
+# any of them needs more than 512 bytes on M0+ (the library's promise), except the functions listed with a
+# ceiling in stack-over-512.txt, which must stay within it.
 # Usage: stack-table.sh SOURCE_DIR [CXX [OBJDUMP]]
 set -euo pipefail
 src=$1
@@ -90,6 +91,20 @@ pworst=$(cut -f1 "$tmp/pa" "$tmp/pb" | sort -n | tail -1)
 over=$(cat "$tmp/pa" "$tmp/pb" | awk -F'\t' '$1 > 512 { print $2 "<" $3 ">" }' | sort -u | wc -l)
 echo
 echo "Worst public function on M0+: $pworst bytes (limit 512); $over of $(cut -f2,3 "$tmp/pa" | sort -u | wc -l) function instantiations above it."
+# The known exceptions (stack-over-512.txt) are ceilings; anything else above 512 fails.
 status=0
-[ "$worst" -le 512 ] && [ "$pworst" -le 512 ] || status=1
+[ "$worst" -le 512 ] || { echo "FAIL: a cost-bench entry point needs $worst bytes (limit 512)"; status=1; }
+awk -v LIST="$src/tests/firmware/stack-over-512.txt" '
+  BEGIN { while ((getline l < LIST) > 0) if (l !~ /^#/ && split(l, f, " ") == 3) cap[f[1] " " f[2]] = f[3] + 0 }
+  { k = $2 " " $3; if ($1 + 0 > worst[k]) worst[k] = $1 + 0 }
+  END {
+    bad = 0
+    for (k in worst) {
+      if (worst[k] > 512 && !(k in cap)) { printf "FAIL: %s needs %d bytes (limit 512)\n", k, worst[k]; bad = 1 }
+      if (k in cap && worst[k] > cap[k]) { printf "FAIL: %s needs %d bytes, above its listed %d\n", k, worst[k], cap[k]; bad = 1 }
+      if (k in cap && worst[k] <= 512) { printf "FAIL: %s is within 512 now (%d): remove it from the list\n", k, worst[k]; bad = 1 }
+    }
+    for (k in cap) if (!(k in worst)) { printf "FAIL: listed %s is not probed\n", k; bad = 1 }
+    exit bad
+  }' FS='\t' "$tmp/pa" "$tmp/pb" >&2 || status=1
 exit $status

@@ -11,6 +11,18 @@ foreach(h IN LISTS qorient_public_headers)
   set_tests_properties(header_${hn}_hosted header_${hn}_freestanding PROPERTIES LABELS "freestanding")
 endforeach()
 
+# The same with Clang when it is installed (the Quick start installs it for the fuzz preset): the headers are not
+# GCC-only.
+find_program(QORIENT_CLANGXX NAMES clang++ clang++-14)
+if(QORIENT_CLANGXX AND NOT CMAKE_CROSSCOMPILING AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  foreach(h IN LISTS qorient_public_headers)
+    get_filename_component(hn ${h} NAME_WE)
+    add_test(NAME header_${hn}_clang
+      COMMAND ${QORIENT_CLANGXX} ${fs_flags} -ffreestanding -fno-exceptions -fno-rtti -x c++ -include ${h} /dev/null)
+    set_tests_properties(header_${hn}_clang PROPERTIES LABELS "freestanding")
+  endforeach()
+endif()
+
 # Quaternion code rejects formats without 1.0 with a clear message (a compile that must fail, with that message).
 foreach(fmt q1_15 q1_31)
   add_test(NAME quat_rejects_${fmt}

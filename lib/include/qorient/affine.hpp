@@ -168,7 +168,7 @@ constexpr bool is_isometry(const mat4<T>& a, T tol) noexcept {
 namespace detail {
 // The adjugate (transposed cofactors) of a 3x3 matrix: adj(A) A = det(A) I. Fixed: each entry one 2-term sum.
 template <typename T>
-constexpr mat3<T> adjugate(const mat3<T>& a) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr mat3<T> adjugate(const mat3<T>& a) noexcept {
   const vec3<T> c0 = a.col(0), c1 = a.col(1), c2 = a.col(2);
   const vec3<T> r0 = cross(c1, c2), r1 = cross(c2, c0), r2 = cross(c0, c1);
   return mat3<T>::from_rows(r0.x, r0.y, r0.z, r1.x, r1.y, r1.z, r2.x, r2.y, r2.z);
@@ -196,20 +196,51 @@ constexpr result<mat4<T>> inverse(const mat4<T>& a) noexcept {
   return {mat4<T>::affine(inv, -t), status::ok};
 }
 
+namespace detail {
+// The stages of inverse_trs, results written in place; out of line on ARMv6-M (QORIENT_DETAIL_M0_NOINLINE: the
+// divisions, to_mat3 and rotate would otherwise share one large frame). The same operations.
+// i = 1 / s.
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void trs_reciprocals(const vec3<T>& s, vec3<T>& i) noexcept {
+  i = {T(1) / s.x, T(1) / s.y, T(1) / s.z};
+}
+// S^-1 R^T (i = 1 / s) into the first three columns of m, their bottom entries 0.
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void trs_linear(const quat<T>& r, const vec3<T>& i, mat4<T>& m) noexcept {
+  const mat3<T> a = to_mat3(r);  // R: R^T (k, c) = a(c, k)
+  for (std::size_t c = 0; c < 3; ++c) {
+    m(0, c) = a(c, 0) * i.x;
+    m(1, c) = a(c, 1) * i.y;
+    m(2, c) = a(c, 2) * i.z;
+    m(3, c) = T(0);
+  }
+}
+// -S^-1 R^T t and 1 into the last column of m.
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void trs_translation(const vec3<T>& t, const quat<T>& r, const vec3<T>& i,
+                                                          mat4<T>& m) noexcept {
+  const vec3<T> u = rotate_passive(r, t);  // R^T t
+  m(0, 3) = -(u.x * i.x);
+  m(1, 3) = -(u.y * i.y);
+  m(2, 3) = -(u.z * i.z);
+  m(3, 3) = T(1);
+}
+}  // namespace detail
+
 // The inverse of M = T(t) R S in closed form, S^-1 R^T T(-t): [[S^-1 R^T, -S^-1 R^T t], [0 0 0 1]], no general
 // inversion (unit r; s the per-axis scale factors). Status zero_length (value: identity) when a scale factor is 0.
 // It inverts the exact T R S, so against a rounded product M: |inverse_trs M - I| float 32 ULP(1), q16_16 11 LSB
 // (measured, |t| <= 5: M's own rounding times |t|).
 template <typename T>
 constexpr result<mat4<T>> inverse_trs(vec3<T> t, quat<T> r, vec3<T> s) noexcept {
-  if (s.x == T(0) || s.y == T(0) || s.z == T(0) || !isfinite(s.x) || !isfinite(s.y) || !isfinite(s.z))
-    return {mat4<T>::identity(), status::zero_length};
-  const mat3<T> rt = to_mat3_passive(r);  // R^T
-  const T ix = T(1) / s.x, iy = T(1) / s.y, iz = T(1) / s.z;
-  const mat3<T> l = mat3<T>::from_rows(rt(0, 0) * ix, rt(0, 1) * ix, rt(0, 2) * ix, rt(1, 0) * iy, rt(1, 1) * iy,
-                                       rt(1, 2) * iy, rt(2, 0) * iz, rt(2, 1) * iz, rt(2, 2) * iz);
-  const vec3<T> u = rotate_passive(r, t);  // R^T t
-  return {mat4<T>::affine(l, {-(u.x * ix), -(u.y * iy), -(u.z * iz)}), status::ok};
+  result<mat4<T>> out{mat4<T>::identity(), status::zero_length};  // one object returned: no copy
+  if (s.x == T(0) || s.y == T(0) || s.z == T(0) || !isfinite(s.x) || !isfinite(s.y) || !isfinite(s.z)) return out;
+  vec3<T> i{};
+  detail::trs_reciprocals(s, i);
+  detail::trs_linear(r, i, out.value);
+  detail::trs_translation(t, r, i, out.value);
+  out.code = status::ok;
+  return out;
 }
 
 // Rotation r about the point p: T(p) R T(-p) = [[R, p - R p], [0 0 0 1]] (SEED-NOTES exercise).

@@ -281,18 +281,31 @@ constexpr result<vec3<T>> unproject(const mat4<T>& m, vec3<T> ndc) noexcept {
 // (positive: counter-clockwise as seen by the camera's viewer looking down -z, the image turns clockwise).
 // Angles in radians (angle_t<T>); any radius (0: the camera sits on the target).
 namespace detail {
-// The orbit camera's view from the sines and cosines of its angles: out of line on ARMv6-M (the vector products'
-// 64-bit temporaries would otherwise share a frame with the three sincos calls).
+// The orbit camera's view from the sines and cosines of its angles, written into v in two steps out of line on
+// ARMv6-M (the vector products' 64-bit temporaries would otherwise share one frame with the sincos calls and the
+// dot products): the rows right s, up u, back b, then view_from_axes's translation -(s.eye, u.eye, b.eye).
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr mat4<T> orbit_view(const vec3<T>& target, T radius, const sin_cos<T>& a,
-                                                        const sin_cos<T>& e, const sin_cos<T>& r) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void orbit_axes(const sin_cos<T>& a, const sin_cos<T>& e, const sin_cos<T>& r,
+                                                     mat4<T>& v) noexcept {
   const vec3<T> right{a.cos, T(0), -a.sin};
   const vec3<T> up{-(e.sin * a.sin), e.cos, -(e.sin * a.cos)};
   const vec3<T> back{e.cos * a.sin, e.sin, e.cos * a.cos};
   const vec3<T> s = right * r.cos + up * r.sin;
   const vec3<T> u = up * r.cos - right * r.sin;
-  const vec3<T> eye = target + back * radius;
-  return view_from_axes(s, u, back, eye);
+  v = {{s.x, u.x, back.x, T(0), s.y, u.y, back.y, T(0), s.z, u.z, back.z, T(0), T(0), T(0), T(0), T(1)}};
+}
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void orbit_translation(const vec3<T>& target, T radius, mat4<T>& v) noexcept {
+  const vec3<T> eye = target + vec3<T>{v(2, 0), v(2, 1), v(2, 2)} * radius;
+  for (std::size_t i = 0; i < 3; ++i) v(i, 3) = -dot(vec3<T>{v(i, 0), v(i, 1), v(i, 2)}, eye);
+}
+template <typename T>
+constexpr mat4<T> orbit_view(const vec3<T>& target, T radius, const sin_cos<T>& a, const sin_cos<T>& e,
+                             const sin_cos<T>& r) noexcept {
+  mat4<T> v{};
+  orbit_axes(a, e, r, v);
+  orbit_translation(target, radius, v);
+  return v;
 }
 }  // namespace detail
 

@@ -64,14 +64,12 @@ constexpr T frobenius2(const mat3<T>& a) noexcept {
   return squared_norm(a.col(0)) + squared_norm(a.col(1)) + squared_norm(a.col(2));
 }
 
-// (S + S^T) / 2.
+// (S + S^T) / 2 into r (not s).
 template <typename T>
-constexpr mat3<T> symmetric_part(const mat3<T>& s) noexcept {
+constexpr void symmetric_part_into(const mat3<T>& s, mat3<T>& r) noexcept {
   const T half = scalar_traits<T>::from(0.5);
-  mat3<T> r{};
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) r(i, j) = sp2(s(i, j), half, s(j, i), half);
-  return r;
 }
 
 // A unit vector orthogonal to unit u: u x e_k for the basis axis of u's smallest |component|.
@@ -86,92 +84,133 @@ constexpr vec3<T> any_orthogonal(vec3<T> u) noexcept {
 // step do not pile up in one stack frame there, and results are written in place rather than returned through
 // copies (the stack promise of docs/firmware.md); the compiler's choice elsewhere. The same operations either way.
 
-// One Jacobi rotation of the column pair (bp, bq) making them orthogonal, applied to (vp, vq) too; false when the
-// pair is already orthogonal to rounding.
+// Column c of m.
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr void svd_gram(const vec3<T>& bp, const vec3<T>& bq, T (&g)[3]) noexcept {
+constexpr void set_col(mat3<T>& m, std::size_t c, const vec3<T>& x) noexcept {
+  m.m[3 * c] = x.x;
+  m.m[3 * c + 1] = x.y;
+  m.m[3 * c + 2] = x.z;
+}
+// Column k of c = column i x column j of a (c may be a).
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void cross_cols(const mat3<T>& a, std::size_t i, std::size_t j, mat3<T>& c,
+                                                     std::size_t k) noexcept {
+  set_col(c, k, cross(a.col(i), a.col(j)));
+}
+// det a = a0 . (a1 x a2), as determinant() computes it, in two steps.
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr T dp2_of(T a0, T b0, T a1, T b1) noexcept {
+  return dp2(a0, b0, a1, b1);
+}
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr vec3<T> cross_of(const mat3<T>& m, std::size_t i, std::size_t j) noexcept {
+  const vec3<T> a = m.col(i), b = m.col(j);  // cross(a, b), one component at a time
+  return {dp2_of(a.y, b.z, a.z, b.y), dp2_of(a.z, b.x, a.x, b.z), dp2_of(a.x, b.y, a.y, b.x)};
+}
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr T det_of(const mat3<T>& a) noexcept {
+  return dot(a.col(0), cross_of(a, 1, 2));
+}
+template <typename T>
+constexpr void swap_cols(mat3<T>& m, std::size_t i, std::size_t j) noexcept {
+  for (std::size_t k = 0; k < 3; ++k) {
+    const T t = m.m[3 * i + k];
+    m.m[3 * i + k] = m.m[3 * j + k];
+    m.m[3 * j + k] = t;
+  }
+}
+
+// One Jacobi rotation of the column pair (p, q) of B making them orthogonal, applied to the same columns of V; false
+// when the pair is already orthogonal to rounding.
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void svd_gram(const mat3<T>& b, unsigned p, unsigned q, T (&g)[3]) noexcept {
+  const vec3<T> bp = b.col(p), bq = b.col(q);
   g[0] = squared_norm(bp);
   g[1] = squared_norm(bq);
   g[2] = dot(bp, bq);
 }
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr void svd_apply(vec3<T>& bp, vec3<T>& bq, vec3<T>& vp, vec3<T>& vq,
-                                                    const sin_cos<T>& r) noexcept {
-  const vec3<T> p = bp, q = bq, u = vp, w = vq;
-  bp = {sp2(r.cos, p.x, -r.sin, q.x), sp2(r.cos, p.y, -r.sin, q.y), sp2(r.cos, p.z, -r.sin, q.z)};
-  bq = {sp2(r.sin, p.x, r.cos, q.x), sp2(r.sin, p.y, r.cos, q.y), sp2(r.sin, p.z, r.cos, q.z)};
-  vp = {sp2(r.cos, u.x, -r.sin, w.x), sp2(r.cos, u.y, -r.sin, w.y), sp2(r.cos, u.z, -r.sin, w.z)};
-  vq = {sp2(r.sin, u.x, r.cos, w.x), sp2(r.sin, u.y, r.cos, w.y), sp2(r.sin, u.z, r.cos, w.z)};
+QORIENT_DETAIL_M0_NOINLINE constexpr void svd_apply(mat3<T>& m, unsigned p, unsigned q, const sin_cos<T>& r) noexcept {
+  for (std::size_t k = 0; k < 3; ++k) {
+    const T a = m.m[3 * p + k], b = m.m[3 * q + k];
+    m.m[3 * p + k] = sp2(r.cos, a, -r.sin, b);
+    m.m[3 * q + k] = sp2(r.sin, a, r.cos, b);
+  }
 }
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr bool svd_rotate(vec3<T>& bp, vec3<T>& bq, vec3<T>& vp, vec3<T>& vq) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr bool svd_rotate(mat3<T>& b, mat3<T>& v, unsigned p, unsigned q) noexcept {
   T g[3] = {};
-  svd_gram(bp, bq, g);
+  svd_gram(b, p, q, g);
   if (jacobi_negligible(g[0], g[1], g[2])) return false;
   const sin_cos<T> r = jacobi_angle(g[0], g[1], g[2]);
   if (r.sin == T(0)) return false;
-  svd_apply(bp, bq, vp, vq, r);
+  svd_apply(b, p, q, r);
+  svd_apply(v, p, q, r);
   return true;
 }
 
 // SVD of a 3x3 matrix by one-sided Jacobi: columns of B = A V made orthogonal; singular values sorted decreasing;
-// U completed to a right-handed... orthonormal frame where rank < 3. In place: A in u on entry; U in u and V in v on
-// return, the singular values in d.
+// U completed to a right-handed orthonormal frame where rank < 3. In place: A in u on entry (B during the sweeps);
+// U in u and V in v on return, the singular values in d.
 struct svd_info {
   int rank;
   int sweeps;
 };
 template <typename T>
-constexpr svd_info svd_finish(vec3<T> (&b)[3], vec3<T> (&w)[3], int sweep, mat3<T>& u, mat3<T>& v,
-                              T (&d)[3]) noexcept;
-template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr svd_info svd(mat3<T>& u, mat3<T>& v, T (&d)[3]) noexcept {
-  vec3<T> b[3] = {u.col(0), u.col(1), u.col(2)};
-  vec3<T> w[3] = {vec3<T>::unit_x(), vec3<T>::unit_y(), vec3<T>::unit_z()};
+QORIENT_DETAIL_M0_NOINLINE constexpr int svd_sweeps(mat3<T>& b, mat3<T>& v) noexcept {
+  v = mat3<T>::identity();
   int sweep = 0;
   for (; sweep < 20; ++sweep) {
     bool rotated = false;
     for (unsigned p = 0; p < 2; ++p) {
       for (unsigned q = p + 1; q < 3; ++q) {
-        if (svd_rotate(b[p], b[q], w[p], w[q])) rotated = true;
+        if (svd_rotate(b, v, p, q)) rotated = true;
       }
     }
     if (!rotated) break;
   }
-  return svd_finish(b, w, sweep, u, v, d);
+  return sweep;
 }
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr T column_norm(const vec3<T>& x) noexcept {
-  return norm(x);
+QORIENT_DETAIL_M0_NOINLINE constexpr T column_norm(const mat3<T>& b, std::size_t c) noexcept {
+  return norm(b.col(c));
+}
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void normalize_col(mat3<T>& b, std::size_t c) noexcept {
+  set_col(b, c, normalize(b.col(c)).value);
+}
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void orthogonal_col(mat3<T>& b) noexcept {
+  set_col(b, 1, any_orthogonal(b.col(0)));
 }
 // The first `rank` columns normalised, the others completing a right-handed orthonormal frame (identity: rank 0).
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr void complete_frame(vec3<T> (&b)[3], int rank) noexcept {
-  for (int i = 0; i < 3; ++i) b[i] = i < rank ? normalize(b[i]).value : vec3<T>{};
-  if (rank == 0) b[0] = vec3<T>::unit_x(), b[1] = vec3<T>::unit_y(), b[2] = vec3<T>::unit_z();
-  if (rank == 1) b[1] = any_orthogonal(b[0]);
-  if (rank <= 2 && rank >= 1) b[2] = cross(b[0], b[1]);
+QORIENT_DETAIL_M0_NOINLINE constexpr void complete_frame(mat3<T>& b, int rank) noexcept {
+  if (rank == 0) {
+    b = mat3<T>::identity();
+    return;
+  }
+  for (int i = 0; i < rank; ++i) normalize_col(b, static_cast<std::size_t>(i));
+  if (rank == 1) orthogonal_col(b);
+  if (rank <= 2) cross_cols(b, 0, 1, b, 2);
 }
-// The end of svd: singular values sorted, rank, U = the normalised columns of B completed to a proper frame.
+// The end of svd: singular values sorted (columns of B and V along), rank, U = the normalised columns of B completed
+// to a proper frame.
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr svd_info svd_finish(vec3<T> (&b)[3], vec3<T> (&w)[3], int sweep, mat3<T>& u,
-                                                         mat3<T>& v, T (&d)[3]) noexcept {
-  T* s = d;
-  for (int i = 0; i < 3; ++i) s[i] = column_norm(b[i]);
-  // Sort decreasing (three compare-swaps), columns of b and w along.
-  auto swap_cols = [&](unsigned i, unsigned j) {
+QORIENT_DETAIL_M0_NOINLINE constexpr int svd_finish(mat3<T>& u, mat3<T>& v, T (&s)[3]) noexcept {
+  for (std::size_t i = 0; i < 3; ++i) s[i] = column_norm(u, i);
+  // Sort decreasing (three compare-swaps).
+  auto order = [&](std::size_t i) {
+    if (!(s[i] < s[i + 1])) return;
     const T ts = s[i];
-    s[i] = s[j];
-    s[j] = ts;
-    const vec3<T> tb = b[i], tv = w[i];
-    b[i] = b[j];
-    b[j] = tb;
-    w[i] = w[j];
-    w[j] = tv;
+    s[i] = s[i + 1];
+    s[i + 1] = ts;
+    swap_cols(u, i, i + 1);
+    swap_cols(v, i, i + 1);
   };
-  if (s[0] < s[1]) swap_cols(0, 1);
-  if (s[1] < s[2]) swap_cols(1, 2);
-  if (s[0] < s[1]) swap_cols(0, 1);
+  order(0);
+  order(1);
+  order(0);
   // Rank: singular values above the rounding floor, 8 ULP of the largest (float) or 16 LSB times max(1, largest)
   // (fixed: the sweeps round every entry, so an exactly singular input keeps a few LSB).
   T floor_v = s[0] * scalar_traits<T>::epsilon() * T(8);
@@ -179,22 +218,47 @@ QORIENT_DETAIL_M0_NOINLINE constexpr svd_info svd_finish(vec3<T> (&b)[3], vec3<T
   int rank = 0;
   for (int i = 0; i < 3; ++i)
     if (s[i] > floor_v) ++rank;
-  complete_frame(b, rank);
-  if (rank < 3)
-    for (int i = rank; i < 3; ++i) s[i] = T(0);
-  u = mat3<T>::from_cols(b[0], b[1], b[2]);
-  v = mat3<T>::from_cols(w[0], w[1], w[2]);
-  return {rank, sweep};
+  complete_frame(u, rank);
+  for (int i = rank; i < 3; ++i) s[i] = T(0);
+  return rank;
+}
+template <typename T>
+constexpr svd_info svd(mat3<T>& u, mat3<T>& v, T (&d)[3]) noexcept {
+  const int sweeps = svd_sweeps(u, v);
+  return {svd_finish(u, v, d), sweeps};
 }
 
-// V diag(d) V^T.
+// Column c of a b into column c of out (the same sums as a * b).
+template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr void mul_col(const mat3<W>& a, const mat3<W>& b, std::size_t c,
+                                                  mat3<W>& out) noexcept {
+  set_col(out, c, a * b.col(c));
+}
+template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr void right_mul(mat3<W>& r, const mat3<W>& h) noexcept {
+  mat3<W> t{};
+  for (std::size_t c = 0; c < 3; ++c) mul_col(r, h, c, t);
+  r = t;
+}
+template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr void sym_product(const mat3<W>& a, mat3<W>& s) noexcept {
+  mat3<W> t{};
+  for (std::size_t c = 0; c < 3; ++c) mul_col(a, s, c, t);
+  symmetric_part_into(t, s);
+}
+
+// V diag(d) V^T into v.
 template <typename T>
-constexpr mat3<T> vdvt(const mat3<T>& v, const T (&d)[3]) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr T vdvt_entry(const mat3<T>& v, const T (&d)[3], std::size_t i,
+                                                  std::size_t j) noexcept {
+  return sum_products(v(i, 0) * d[0], v(j, 0), v(i, 1) * d[1], v(j, 1), v(i, 2) * d[2], v(j, 2));
+}
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void vdvt_in_place(mat3<T>& v, const T (&d)[3]) noexcept {
   mat3<T> r{};
   for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = i; j < 3; ++j)
-      r(i, j) = r(j, i) = sum_products(v(i, 0) * d[0], v(j, 0), v(i, 1) * d[1], v(j, 1), v(i, 2) * d[2], v(j, 2));
-  return r;
+    for (std::size_t j = i; j < 3; ++j) r(i, j) = r(j, i) = vdvt_entry(v, d, i, j);
+  v = r;
 }
 
 struct polar_info {
@@ -205,9 +269,8 @@ struct polar_info {
 // R = U V^T, S = V D V^T from U (in r) and V (in s).
 template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr void polar_from_uv(mat3<W>& r, mat3<W>& s, const W (&d)[3]) noexcept {
-  const mat3<W> rot = r * transpose(s);
-  s = vdvt(s, d);
-  r = rot;
+  right_mul(r, transpose(s));
+  vdvt_in_place(s, d);
 }
 
 // The SVD method in place: A in s on entry; R in r, S in s on return.
@@ -217,7 +280,7 @@ QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_from_svd(mat3<W>& r, mat3<
   W d[3] = {};
   const svd_info si = svd(r, s, d);
   status code = si.rank < 3 ? status::zero_length : status::ok;
-  if (determinant(r) * determinant(s) < W(0)) {
+  if (det_of(r) * det_of(s) < W(0)) {
     // Make U V^T proper: flip the direction of the smallest singular value (in U; with D's sign when rank == 3).
     r(0, 2) = -r(0, 2);
     r(1, 2) = -r(1, 2);
@@ -231,20 +294,31 @@ QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_from_svd(mat3<W>& r, mat3<
   return {code, si.sweeps};
 }
 
+// The cofactor matrix of a (the transpose of its adjugate) into c.
+template <typename W>
+constexpr void cofactors(const mat3<W>& a, mat3<W>& c) noexcept {
+  cross_cols(a, 1, 2, c, 0);
+  cross_cols(a, 2, 0, c, 1);
+  cross_cols(a, 0, 1, c, 2);
+}
+
 // One scaled Newton step R <- (g R + R^-T / g) / 2 in place; false (R unchanged) when R is singular. *change: the
 // largest |update| of an entry.
 template <typename W>
-QORIENT_DETAIL_M0_NOINLINE constexpr bool newton_step(mat3<W>& r, bool scaled, W* change) noexcept {
-  const W det = determinant(r);
-  if (!(det != W(0))) return false;
-  mat3<W> inv_t = transpose(adjugate(r));  // R^-T = cof / det
+QORIENT_DETAIL_M0_NOINLINE constexpr void inverse_transpose(const mat3<W>& r, W det, mat3<W>& inv_t) noexcept {
+  cofactors(r, inv_t);  // R^-T = cof / det
   if constexpr (fixed_v<W>) {
     for (std::size_t i = 0; i < 9; ++i) inv_t.m[i] = inv_t.m[i] / det;
   } else {
     inv_t = inv_t * (W(1) / det);
   }
-  W g = W(1);
-  if (scaled) g = sqrt(sqrt(frobenius2(inv_t) / frobenius2(r)));
+}
+template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr W newton_scale(const mat3<W>& inv_t, const mat3<W>& r) noexcept {
+  return sqrt(sqrt(frobenius2(inv_t) / frobenius2(r)));
+}
+template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr W newton_update(mat3<W>& r, const mat3<W>& inv_t, W g) noexcept {
   const W half = scalar_traits<W>::from(0.5);
   const W hg = g * half, hig = half / g;
   W c = W(0);
@@ -253,18 +327,29 @@ QORIENT_DETAIL_M0_NOINLINE constexpr bool newton_step(mat3<W>& r, bool scaled, W
     c = max(c, abs(next - r.m[i]));
     r.m[i] = next;
   }
-  *change = c;
+  return c;
+}
+template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr bool newton_step(mat3<W>& r, bool scaled, W* change) noexcept {
+  const W det = det_of(r);
+  if (!(det != W(0))) return false;
+  mat3<W> inv_t{};
+  inverse_transpose(r, det, inv_t);
+  const W g = scaled ? newton_scale(inv_t, r) : W(1);
+  *change = newton_update(r, inv_t, g);
   return true;
 }
 
+// r = r h and s = sym(a s), in place.
 // S = sym(R^T A) in place (A in s).
 template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr void polar_stretch(const mat3<W>& r, mat3<W>& s) noexcept {
-  s = symmetric_part(transpose(r) * s);
+  sym_product(transpose(r), s);
 }
 
 // det A < 0: R is orthogonal with det -1. R = R H, S' = H S with H = I - 2 v v^T, v the eigenvector of S's smallest
-// eigenvalue: the nearest proper rotation, A = R S' still.
+// eigenvalue: the nearest proper rotation, A = R S' still. (The SVD method instead loses R's orthogonality with
+// A's smallest singular value in fixed point: measured 10x worse for q16_16.)
 template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr vec3<W> smallest_eigenvector(const mat3<W>& s) noexcept {
   W m[3][3] = {};
@@ -278,12 +363,17 @@ QORIENT_DETAIL_M0_NOINLINE constexpr vec3<W> smallest_eigenvector(const mat3<W>&
   return {vv[0][lo], vv[1][lo], vv[2][lo]};
 }
 template <typename W>
-QORIENT_DETAIL_M0_NOINLINE constexpr void householder_apply(mat3<W>& r, mat3<W>& s, const vec3<W>& v) noexcept {
-  mat3<W> h = mat3<W>::identity();
+QORIENT_DETAIL_M0_NOINLINE constexpr void householder_of(const vec3<W>& v, mat3<W>& h) noexcept {
+  h = mat3<W>::identity();
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) h(i, j) = h(i, j) - W(2) * v[i] * v[j];
-  r = r * h;
-  s = symmetric_part(h * s);
+}
+template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr void householder_apply(mat3<W>& r, mat3<W>& s, const vec3<W>& v) noexcept {
+  mat3<W> h{};
+  householder_of(v, h);
+  right_mul(r, h);
+  sym_product(h, s);
 }
 template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr void polar_reflect(mat3<W>& r, mat3<W>& s) noexcept {
@@ -297,7 +387,7 @@ QORIENT_DETAIL_M0_NOINLINE constexpr void polar_reflect(mat3<W>& r, mat3<W>& s) 
 // bound).
 template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr W regular_determinant(const mat3<W>& a) noexcept {
-  const W det = determinant(a);
+  const W det = det_of(a);
   const W scale = norm(a.col(0)) * norm(a.col(1)) * norm(a.col(2));
   return abs(det) > scale * (scalar_traits<W>::epsilon() * W(16)) ? det : W(0);
 }
@@ -320,9 +410,7 @@ QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_newton(mat3<W>& r, mat3<W>
     }
   }
   polar_stretch(r, s);
-  if (det0 > W(0)) return {status::ok, k + 1};
-  polar_reflect(r, s);
-  return {status::not_rotation, k + 1};
+  return {det0 > W(0) ? status::ok : status::not_rotation, k + 1};  // not_rotation: the caller applies polar_reflect
 }
 
 // Either method in place, in T (A in s on entry; R in r, S in s on return); float computes in double.
@@ -338,12 +426,14 @@ QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_run(mat3<T>& r, mat3<T>& s
     polar_info i{status::ok, 0};
     if (newton) i = polar_newton(r, s);
     if (i.iterations == 0) i = polar_from_svd(r, s);
+    else if (i.code == status::not_rotation) polar_reflect(r, s);
     return i;
   } else {
     mat3<W> rw{}, sw = mat3_cast<W>(s);
     polar_info i{status::ok, 0};
     if (newton) i = polar_newton(rw, sw);
     if (i.iterations == 0) i = polar_from_svd(rw, sw);
+    else if (i.code == status::not_rotation) polar_reflect(rw, sw);
     r = mat3_cast<T>(rw);
     s = mat3_cast<T>(sw);
     return i;
@@ -365,16 +455,26 @@ QORIENT_DETAIL_M0_NOINLINE constexpr void slerp_into(quat<T>& q1, const quat<T>&
   q1 = slerp(q1, q2, t);
 }
 
-// M(t) = [R(t) S(t), t(t)] from the slerped rotation q and the lerped stretches and translations, into out.
+// The rotations of m1 and m2 (into q1, q2) and their lerped stretch S(t) (into s); the first non-ok status.
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr void affine_blend(const quat<T>& q, mat3<T>& s1, const mat3<T>& s2,
-                                                       const mat4<T>& m1, const mat4<T>& m2, T t,
-                                                       mat4<T>& out) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr status affine_parts(const mat4<T>& m1, const mat4<T>& m2, T t, quat<T>& q1,
+                                                         quat<T>& q2, mat3<T>& s) noexcept {
+  mat3<T> s2{};
+  const status c1 = polar_parts(m1, q1, s);
+  const status c2 = polar_parts(m2, q2, s2);
   const T one = T(1);
-  for (std::size_t i = 0; i < 9; ++i) s1.m[i] = sp2(s1.m[i], one, t, s2.m[i] - s1.m[i]);
+  for (std::size_t i = 0; i < 9; ++i) s.m[i] = sp2(s.m[i], one, t, s2.m[i] - s.m[i]);
+  return c1 != status::ok ? c1 : c2;
+}
+
+// M(t) = [R(t) S(t), t(t)] from the slerped rotation q, the lerped stretch s and the lerped translations, into out.
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void affine_blend(const quat<T>& q, const mat3<T>& s, const mat4<T>& m1,
+                                                       const mat4<T>& m2, T t, mat4<T>& out) noexcept {
+  const T one = T(1);
   const vec3<T> a = translation_of(m1), d = translation_of(m2) - a;
   const vec3<T> tr{sp2(a.x, one, t, d.x), sp2(a.y, one, t, d.y), sp2(a.z, one, t, d.z)};
-  out = mat4<T>::affine(to_mat3(q) * s1, tr);
+  out = mat4<T>::affine(to_mat3(q) * s, tr);
 }
 
 }  // namespace detail
@@ -409,12 +509,10 @@ constexpr result<mat4<T>> interpolate_affine(const mat4<T>& m1, const mat4<T>& m
                                              typename scalar_traits<T>::type t) noexcept {
   result<mat4<T>> out{};
   quat<T> q1{}, q2{};
-  mat3<T> s1{}, s2{};
-  const status c1 = detail::polar_parts(m1, q1, s1);
-  const status c2 = detail::polar_parts(m2, q2, s2);
+  mat3<T> s{};
+  out.code = detail::affine_parts(m1, m2, t, q1, q2, s);
   detail::slerp_into(q1, q2, t);
-  detail::affine_blend(q1, s1, s2, m1, m2, t, out.value);
-  out.code = c1 != status::ok ? c1 : c2;
+  detail::affine_blend(q1, s, m1, m2, t, out.value);
   return out;
 }
 

@@ -199,6 +199,21 @@ constexpr double asin_sqrt(double m) noexcept {
 // common path stays short.
 [[gnu::noinline]] constexpr sin_cos<double> sincos_far(double x) noexcept { return sincos(x); }
 
+// v rounded towards zero and whether that is odd, for |v| < 2^52: (double)(long long)v from v's bits, without
+// libgcc's conversions (__aeabi_d2lz alone needs 104 bytes of stack on Cortex-M0+).
+struct trunc_odd_t {
+  double k;
+  bool odd;
+};
+constexpr trunc_odd_t trunc_odd(double v) noexcept {
+  const std::uint64_t b = flt::to_bits(v);
+  const int e = static_cast<int>((b >> 52) & 0x7ffu) - 1023;  // |v| in [2^e, 2^(e + 1))
+  if (e < 0) return {0.0, false};
+  const std::uint64_t frac = 0xfffffffffffffull >> e;         // the fraction bits below the units
+  const bool odd = e == 0 || ((b >> (52 - e)) & 1u) != 0u;
+  return {flt::f64(b & ~frac), odd};
+}
+
 // Scale of a float quaternion's |q|^2 = n2 to unit length; false (identity substituted) for zero, inf or NaN.
 constexpr bool unit_scale(double n2, double* r) noexcept {
   if (!(n2 > 0.0 && n2 < 1e300)) return false;
@@ -207,7 +222,10 @@ constexpr bool unit_scale(double n2, double* r) noexcept {
 }
 }  // namespace slerpf
 
-constexpr quat<float> slerp_float_general(quat<float> qa, quat<float> qb, float t, bool shortest) noexcept {
+// The general kernel into out; false (out untouched) when the angle needs the full-range reduction and far_sc,
+// its sine and cosine, is null: then the angle is stored in far_angle (see slerp_float).
+constexpr bool slerp_float_general(const quat<float>& qa, const quat<float>& qb, float t, bool shortest,
+                                   const sin_cos<double>* far_sc, double& far_angle, quat<float>& out) noexcept {
   using namespace slerpf;
   double a[4] = {qa.w, qa.x, qa.y, qa.z}, b[4] = {qb.w, qb.x, qb.y, qb.z};
   const double na = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3];
@@ -246,10 +264,9 @@ constexpr quat<float> slerp_float_general(quat<float> qa, quat<float> qb, float 
   bool huge = false;
   if (!(al >= -pio2 && al <= pio2)) {
     if (al > -0x1p40 && al < 0x1p40) {
-      const double k = static_cast<double>(static_cast<long long>(al * (1.0 / 3.141592653589793) +
-                                                                  (al < 0 ? -0.5 : 0.5)));
-      al = (al - k * pi_hi) - k * pi_lo;
-      flip = (static_cast<long long>(k) & 1) != 0;
+      const trunc_odd_t k = trunc_odd(al * (1.0 / 3.141592653589793) + (al < 0 ? -0.5 : 0.5));
+      al = (al - k.k * pi_hi) - k.k * pi_lo;
+      flip = k.odd;
     } else {
       huge = true;  // |t| beyond ~1e12: the library's full-range reduction
     }
@@ -261,8 +278,11 @@ constexpr quat<float> slerp_float_general(quat<float> qa, quat<float> qb, float 
                                     1.0 / 479001600 + z * (-1.0 / 87178291200.0)))))));
   if (flip) sin_a = -sin_a, cos_a = -cos_a;
   if (huge) {
-    const sin_cos<double> sc = sincos_far(al);
-    sin_a = sc.sin, cos_a = sc.cos;
+    if (far_sc == nullptr) {
+      far_angle = al;
+      return false;
+    }
+    sin_a = far_sc->sin, cos_a = far_sc->cos;
   }
   double ka = cos_a, kb = sin_a * inv_sin_th;
   if (sin_th > 0.0) {
@@ -272,8 +292,9 @@ constexpr quat<float> slerp_float_general(quat<float> qa, quat<float> qb, float 
     for (int i = 0; i < 4; ++i) b[i] = e[i];
     kb = sin_a;
   }
-  return {static_cast<float>(ka * a[0] + kb * b[0]), static_cast<float>(ka * a[1] + kb * b[1]),
-          static_cast<float>(ka * a[2] + kb * b[2]), static_cast<float>(ka * a[3] + kb * b[3])};
+  out = {static_cast<float>(ka * a[0] + kb * b[0]), static_cast<float>(ka * a[1] + kb * b[1]),
+         static_cast<float>(ka * a[2] + kb * b[2]), static_cast<float>(ka * a[3] + kb * b[3])};
+  return true;
 }
 
 namespace slerpf {
@@ -352,7 +373,7 @@ inline bool short_v2d(const quat<float>& qa, const quat<float>& qb, float t, qua
 }  // namespace slerpf
 #endif
 
-constexpr bool slerp_float_short(quat<float> qa, quat<float> qb, float t, quat<float>* out) noexcept {
+constexpr bool slerp_float_short(const quat<float>& qa, const quat<float>& qb, float t, quat<float>* out) noexcept {
   using namespace slerpf;
 #if defined(QORIENT_DETAIL_SLERP_V2D)
   if (!__builtin_is_constant_evaluated()) return short_v2d(qa, qb, t, out);
@@ -384,10 +405,17 @@ constexpr bool slerp_float_short(quat<float> qa, quat<float> qb, float t, quat<f
   return true;
 }
 
-constexpr quat<float> slerp_float(quat<float> qa, quat<float> qb, float t, bool shortest) noexcept {
+constexpr quat<float> slerp_float(const quat<float>& qa, const quat<float>& qb, float t, bool shortest) noexcept {
   quat<float> r{};
   if (shortest && t >= 0.0f && t <= 1.0f && slerp_float_short(qa, qb, t, &r)) return r;
-  return slerp_float_general(qa, qb, t, shortest);
+  double al = 0.0;
+  if (!slerp_float_general(qa, qb, t, shortest, nullptr, al, r)) {
+    // A huge angle: the kernel again with its sine and cosine (the same operations, so the same result), so that
+    // the reduction's frames do not sit under the kernel's (Cortex-M0+ stack).
+    const sin_cos<double> sc = slerpf::sincos_far(al);
+    slerp_float_general(qa, qb, t, shortest, &sc, al, r);
+  }
+  return r;
 }
 
 // Both ends normalised (zero: identity), the second flipped onto the requested arc (a stage: see arc_halves_of).
@@ -403,7 +431,7 @@ QORIENT_DETAIL_M0_NOINLINE constexpr void slerp_ends(quat<T> (&q)[2], bool short
 }
 
 template <typename T>
-constexpr quat<T> slerp_impl(quat<T> a, quat<T> b, T t, bool shortest) noexcept {
+constexpr quat<T> slerp_impl(const quat<T>& a, const quat<T>& b, T t, bool shortest) noexcept {
   if constexpr (std::is_same<T, float>::value) {
     return slerp_float(a, b, t, shortest);
   } else {
@@ -435,20 +463,44 @@ constexpr quat<T> slerp_long(quat<T> a, quat<T> b, typename scalar_traits<T>::ty
   return detail::slerp_impl(a, b, t, false);
 }
 
+namespace detail {
+// nlerp's stages, in place (out of line on ARMv6-M, so that the work quaternions' copies do not pile up in one
+// frame: float works in double there, 32 bytes a quaternion).
+template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr void make_unit(quat<W>& q) noexcept {
+  q = normalize(q).value;  // fallback: identity
+}
+// q := -q when dot(q, p) < 0 (out of line on ARMv6-M: dot's copies and products in their own frame).
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void onto_hemisphere(quat<T>& q, const quat<T>& p) noexcept {
+  if (dot(q, p) < T(0)) q = -q;
+}
+// ub := ua + t (ub' - ua), ub' = +-ub on ua's hemisphere.
+template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr void nlerp_point(const quat<W>& ua, quat<W>& ub, W tw) noexcept {
+  if (dot(ua, ub) < W(0)) ub = -ub;
+  const W one = W(1);
+  const quat<W> d = ub - ua;
+  ub = {sp2(ua.w, one, tw, d.w), sp2(ua.x, one, tw, d.x), sp2(ua.y, one, tw, d.y), sp2(ua.z, one, tw, d.z)};
+}
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr quat<T> nlerp_impl(const quat<T>& a, const quat<T>& b, T t) noexcept {
+  using W = interp_work_t<T>;
+  quat<W> ua = quat_cast<W>(a), r = quat_cast<W>(b);
+  make_unit(ua);
+  make_unit(r);
+  nlerp_point(ua, r, static_cast<W>(t));
+  make_unit(r);
+  return quat_cast<T>(r);
+}
+}  // namespace detail
+
 // Normalised linear interpolation on the shortest arc: normalize(a + t (b' - a)), b' = +-b with dot(a, b') >= 0.
 // Cheaper than slerp, same end points, not constant speed (exact at t = 0, 1/2, 1). Zero or non-finite input ->
 // identity in its place; never zero for unit inputs. Fixed: a + t (b' - a) is one exact sum rounded once.
 template <typename T>
 constexpr quat<T> nlerp(quat<T> a, quat<T> b, typename scalar_traits<T>::type t) noexcept {
-  using W = detail::interp_work_t<T>;
-  const quat<W> ua = detail::unit_or_identity(detail::quat_cast<W>(a));
-  quat<W> ub = detail::unit_or_identity(detail::quat_cast<W>(b));
-  if (dot(ua, ub) < W(0)) ub = -ub;
-  const W one = W(1), tw = static_cast<W>(t);
-  const quat<W> d = ub - ua;
-  const quat<W> r{detail::sp2(ua.w, one, tw, d.w), detail::sp2(ua.x, one, tw, d.x), detail::sp2(ua.y, one, tw, d.y),
-                  detail::sp2(ua.z, one, tw, d.z)};
-  return detail::quat_cast<T>(detail::unit_or_identity(r));
+  return detail::nlerp_impl<T>(a, b, t);
 }
 
 namespace detail {
@@ -519,6 +571,80 @@ constexpr result<quat<T>> blend(const quat<T> (&q)[N], const T (&w)[N]) noexcept
   return blend(&q[0], &w[0], N);
 }
 
+namespace detail {
+// average's stages before and after the eigen solve, out of line on ARMv6-M, so that only the two 4x4 matrices sit
+// in the frame under the Jacobi sweeps (the 64-bit sums and the pick's temporaries are gone by then).
+// m = M (fixed: scaled); not ok (m unusable) for zero_length or not_finite.
+template <typename T, typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr status average_matrix(const quat<T>* q, const T* w, std::size_t n,
+                                                          W (&m)[4][4]) noexcept {
+  if constexpr (fixed_v<T>) {
+    std::int64_t acc[10] = {};  // the upper triangle, row by row
+    for (std::size_t k = 0; k < n; ++k) {
+      const T c[4] = {q[k].w, q[k].x, q[k].y, q[k].z};
+      for (unsigned i = 0, ij = 0; i < 4; ++i)
+        for (unsigned j = i; j < 4; ++j, ++ij)
+          acc[ij] += round_shift(static_cast<std::int64_t>(w[k].raw()) * (c[i] * c[j]).raw(), T::frac_bits);
+    }
+    std::int64_t big = 0;
+    for (const std::int64_t e : acc) {
+      const std::int64_t a = e < 0 ? -e : e;
+      if (a > big) big = a;
+    }
+    if (big == 0) return status::zero_length;
+    // Largest entry to [2^(int_bits-4), 2^(int_bits-3)): eigenvalues (<= trace) then stay inside T.
+    const std::int64_t lim = std::int64_t(1) << (T::frac_bits + T::int_bits - 3);
+    unsigned down = 0;
+    unsigned up = 0;
+    while ((big >> down) >= lim) ++down;
+    while (down == 0 && (big << (up + 1)) < lim) ++up;
+    using S = typename fixed_info<T>::storage;
+    for (unsigned i = 0, ij = 0; i < 4; ++i)
+      for (unsigned j = i; j < 4; ++j, ++ij) {
+        const std::int64_t v = down ? round_shift(acc[ij], down) : acc[ij] * (std::int64_t(1) << up);
+        m[i][j] = m[j][i] = T::from_raw(saturate<S>(v));
+      }
+  } else {
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!finite_quat(q[k]) || !isfinite(w[k])) return status::not_finite;
+      const W c[4] = {static_cast<W>(q[k].w), static_cast<W>(q[k].x), static_cast<W>(q[k].y), static_cast<W>(q[k].z)};
+      for (unsigned i = 0; i < 4; ++i)
+        for (unsigned j = i; j < 4; ++j) m[i][j] += static_cast<W>(w[k]) * c[i] * c[j];
+    }
+    for (unsigned i = 0; i < 4; ++i)
+      for (unsigned j = 0; j < i; ++j) m[i][j] = m[j][i];
+  }
+  return status::ok;
+}
+// normalize(e) as T (W == T: normalize's result itself, built in the caller's object).
+template <typename T, typename W>
+constexpr result<quat<T>> unit_as(const quat<W>& e) noexcept {
+  if constexpr (std::is_same<T, W>::value) {
+    return normalize(e);
+  } else {
+    const result<quat<W>> n = normalize(e);
+    return {quat_cast<T>(n.value), n.code};
+  }
+}
+// The unit eigenvector of the largest eigenvalue (eigenvalues on m's diagonal, eigenvectors v's columns), on q0's
+// hemisphere.
+template <typename T, typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr result<quat<T>> average_pick(const W (&m)[4][4], const W (&v)[4][4],
+                                                                 const quat<T>& q0) noexcept {
+  unsigned best = 0;
+  for (unsigned i = 1; i < 4; ++i)
+    if (m[i][i] > m[best][best]) best = i;
+  const quat<W> e{v[0][best], v[1][best], v[2][best], v[3][best]};
+  result<quat<T>> r = unit_as<T>(e);  // one object: the caller's
+  if (!r.ok() || !(m[best][best] > W(0))) {
+    r = {quat<T>::identity(), status::zero_length};
+  } else {
+    onto_hemisphere(r.value, q0);
+  }
+  return r;
+}
+}  // namespace detail
+
 // Weighted average rotation by Markley's method (Markley, Cheng, Crassidis, Oshman, "Averaging Quaternions",
 // J. Guidance, Control, and Dynamics 30(4), 2007): the unit eigenvector of the largest eigenvalue of
 // M = sum w_i q_i q_i^T (4x4, cyclic Jacobi sweeps, no heap). Sign-invariant (q_i and -q_i count the same); the
@@ -531,55 +657,11 @@ constexpr result<quat<T>> average(const quat<T>* q, const T* w, std::size_t n) n
   using W = detail::interp_work_t<T>;
   if (n == 0 || q == nullptr || w == nullptr) return {quat<T>::identity(), status::zero_length};
   W m[4][4] = {};
-  if constexpr (detail::fixed_v<T>) {
-    std::int64_t acc[4][4] = {};
-    for (std::size_t k = 0; k < n; ++k) {
-      const T c[4] = {q[k].w, q[k].x, q[k].y, q[k].z};
-      for (unsigned i = 0; i < 4; ++i)
-        for (unsigned j = i; j < 4; ++j)
-          acc[i][j] += detail::round_shift(static_cast<std::int64_t>(w[k].raw()) * (c[i] * c[j]).raw(),
-                                           T::frac_bits);
-    }
-    std::int64_t big = 0;
-    for (unsigned i = 0; i < 4; ++i)
-      for (unsigned j = i; j < 4; ++j) {
-          const std::int64_t a = acc[i][j] < 0 ? -acc[i][j] : acc[i][j];
-          if (a > big) big = a;
-        }
-    if (big == 0) return {quat<T>::identity(), status::zero_length};
-    // Largest entry to [2^(int_bits-4), 2^(int_bits-3)): eigenvalues (<= trace) then stay inside T.
-    const std::int64_t lim = std::int64_t(1) << (T::frac_bits + T::int_bits - 3);
-    unsigned down = 0;
-    unsigned up = 0;
-    while ((big >> down) >= lim) ++down;
-    while (down == 0 && (big << (up + 1)) < lim) ++up;
-    using S = typename detail::fixed_info<T>::storage;
-    for (unsigned i = 0; i < 4; ++i)
-      for (unsigned j = i; j < 4; ++j) {
-        const std::int64_t v = down ? detail::round_shift(acc[i][j], down) : acc[i][j] * (std::int64_t(1) << up);
-        m[i][j] = m[j][i] = T::from_raw(detail::saturate<S>(v));
-      }
-  } else {
-    for (std::size_t k = 0; k < n; ++k) {
-      if (!detail::finite_quat(q[k]) || !isfinite(w[k])) return {quat<T>::identity(), status::not_finite};
-      const W c[4] = {static_cast<W>(q[k].w), static_cast<W>(q[k].x), static_cast<W>(q[k].y), static_cast<W>(q[k].z)};
-      for (unsigned i = 0; i < 4; ++i)
-        for (unsigned j = i; j < 4; ++j) m[i][j] += static_cast<W>(w[k]) * c[i] * c[j];
-    }
-    for (unsigned i = 0; i < 4; ++i)
-      for (unsigned j = 0; j < i; ++j) m[i][j] = m[j][i];
-  }
+  const status s = detail::average_matrix(q, w, n, m);
+  if (s != status::ok) return {quat<T>::identity(), s};
   W v[4][4] = {};
   detail::jacobi_eigen<W, 4>(m, v);
-  unsigned best = 0;
-  for (unsigned i = 1; i < 4; ++i)
-    if (m[i][i] > m[best][best]) best = i;
-  const quat<W> e{v[0][best], v[1][best], v[2][best], v[3][best]};
-  const result<quat<W>> u = normalize(e);
-  if (!u.ok() || !(m[best][best] > W(0))) return {quat<T>::identity(), status::zero_length};
-  quat<T> r = detail::quat_cast<T>(u.value);
-  if (dot(r, q[0]) < T(0)) r = -r;
-  return {r, status::ok};
+  return detail::average_pick(m, v, q[0]);
 }
 template <typename T, std::size_t N>
 constexpr result<quat<T>> average(const quat<T> (&q)[N], const T (&w)[N]) noexcept {

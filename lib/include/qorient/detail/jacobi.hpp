@@ -12,8 +12,10 @@ namespace qorient {
 namespace detail {
 
 // The rotation (c, s) that zeroes a[p][q] of a symmetric 2x2 block: tan(2 z) = 2 a_pq / (a_qq - a_pp), |2 z| <= pi/2.
+// (Rutishauser's t = tan z = sign(r) / (|r| + sqrt(r^2 + 1)) was measured less accurate in double: |RS - A| of the
+// SVD polar 17 ULP against 16.)
 template <typename T>
-constexpr sin_cos<T> jacobi_angle(T app, T aqq, T apq) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr sin_cos<T> jacobi_angle(T app, T aqq, T apq) noexcept {
   const T half = scalar_traits<T>::from(0.5);
   const T d = sp2(aqq, half, -app, half);
   const angle_t<T> two_z = d < T(0) ? atan2(-apq, -d) : atan2(apq, d);
@@ -37,27 +39,46 @@ constexpr bool jacobi_negligible(T app, T aqq, T apq) noexcept {
 // Its steps are out of line on ARMv6-M (Cortex-M0/M0+), where their 64-bit temporaries would otherwise share one
 // stack frame under the angle's atan2 (docs/firmware.md); the compiler's choice elsewhere.
 
-// a J and v J for the rotation J = (c, s) in the plane (p, q), with a[p][q] zeroed.
+// (x, y) <- (c x - s y, s x + c y), each an exact two-term sum rounded once.
+template <typename T>
+constexpr void rotate_pair(T& x, T& y, const sin_cos<T>& r) noexcept {
+  const T a = x, b = y;
+  x = sp2(r.cos, a, -r.sin, b);
+  y = sp2(r.sin, a, r.cos, b);
+}
+// Row k of A J (k not p, q) and its mirror entries a[p][k], a[q][k].
 template <typename T, unsigned N>
-QORIENT_DETAIL_M0_NOINLINE constexpr void jacobi_apply(T (&a)[N][N], T (&v)[N][N], unsigned p, unsigned q, T c,
-                                                        T s) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void jacobi_off(T (&a)[N][N], unsigned k, unsigned p, unsigned q,
+                                                     const sin_cos<T>& r) noexcept {
+  rotate_pair(a[k][p], a[k][q], r);
+  a[p][k] = a[k][p];
+  a[q][k] = a[k][q];
+}
+// Row k of V J.
+template <typename T, unsigned N>
+QORIENT_DETAIL_M0_NOINLINE constexpr void jacobi_vec(T (&v)[N][N], unsigned k, unsigned p, unsigned q,
+                                                     const sin_cos<T>& r) noexcept {
+  rotate_pair(v[k][p], v[k][q], r);
+}
+// The 2x2 block (p, q) of J^T A J, each entry one exact sum (c^2 app - 2cs apq + s^2 aqq ...); a[p][q] zeroed.
+template <typename T, unsigned N>
+QORIENT_DETAIL_M0_NOINLINE constexpr void jacobi_block(T (&a)[N][N], unsigned p, unsigned q,
+                                                       const sin_cos<T>& r) noexcept {
   const T app = a[p][p], aqq = a[q][q], apq = a[p][q];
-  for (unsigned k = 0; k < N; ++k) {  // A J (columns p, q)
-    if (k == p || k == q) continue;
-    const T akp = a[k][p], akq = a[k][q];
-    a[k][p] = a[p][k] = sp2(c, akp, -s, akq);
-    a[k][q] = a[q][k] = sp2(s, akp, c, akq);
-  }
-  // The 2x2 block, each entry one exact sum (c^2 app - 2cs apq + s^2 aqq ...).
+  const T c = r.cos, s = r.sin;
   const T cc = c * c, ss = s * s, cs = c * s;
   a[p][p] = sp3(cc, app, -cs, apq + apq, ss, aqq);
   a[q][q] = sp3(ss, app, cs, apq + apq, cc, aqq);
   a[p][q] = a[q][p] = T(0);
-  for (unsigned k = 0; k < N; ++k) {
-    const T vkp = v[k][p], vkq = v[k][q];
-    v[k][p] = sp2(c, vkp, -s, vkq);
-    v[k][q] = sp2(s, vkp, c, vkq);
-  }
+}
+// a J and v J for the rotation J = (c, s) in the plane (p, q), with a[p][q] zeroed.
+template <typename T, unsigned N>
+QORIENT_DETAIL_M0_NOINLINE constexpr void jacobi_apply(T (&a)[N][N], T (&v)[N][N], unsigned p, unsigned q,
+                                                       const sin_cos<T>& r) noexcept {
+  for (unsigned k = 0; k < N; ++k)  // A J (columns p, q)
+    if (k != p && k != q) jacobi_off(a, k, p, q, r);
+  jacobi_block(a, p, q, r);
+  for (unsigned k = 0; k < N; ++k) jacobi_vec(v, k, p, q, r);
 }
 template <typename T, unsigned N>
 QORIENT_DETAIL_M0_NOINLINE constexpr bool jacobi_rotate(T (&a)[N][N], T (&v)[N][N], unsigned p, unsigned q) noexcept {
@@ -70,7 +91,7 @@ QORIENT_DETAIL_M0_NOINLINE constexpr bool jacobi_rotate(T (&a)[N][N], T (&v)[N][
     a[p][q] = a[q][p] = T(0);
     return false;
   }
-  jacobi_apply(a, v, p, q, r.cos, r.sin);
+  jacobi_apply(a, v, p, q, r);
   return true;
 }
 

@@ -33,6 +33,12 @@
 #define QORIENT_DETAIL_FLT_INLINE
 #define QORIENT_DETAIL_FLT_NOINLINE
 #endif
+// On a lambda (after noexcept): GCC only; Clang accepts no attribute in that place.
+#if defined(__GNUC__) && !defined(__clang__)
+#define QORIENT_DETAIL_FLT_LAMBDA_INLINE __attribute__((always_inline))
+#else
+#define QORIENT_DETAIL_FLT_LAMBDA_INLINE
+#endif
 
 #if (defined(__x86_64__) || defined(__i386__)) && defined(__SSE2__)
 #define QORIENT_DETAIL_HW_SQRT_F32 1
@@ -330,7 +336,7 @@ QORIENT_DETAIL_FLT_NOINLINE constexpr reduced_bits reduce_large_bits(double x) n
   const std::uint64_t ml = m & 0xffffffffu, mh = m >> 32;
   std::uint64_t c1 = 0, c2 = 0, c3 = 0, prev2 = 0;  // row carries, the sum's carry, row 2's previous limb
   int i = 0;
-  auto limb = [&]() constexpr noexcept QORIENT_DETAIL_FLT_INLINE {
+  auto limb = [&]() constexpr noexcept QORIENT_DETAIL_FLT_LAMBDA_INLINE {
     std::uint64_t t1 = c1, t2 = 0;
     if (i < 7) {
       const std::uint64_t bi = two_over_pi_bits[k0 + 6 - i];
