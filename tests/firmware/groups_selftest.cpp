@@ -5,6 +5,7 @@
 // the fixed-point results must be bit-identical on the host and on every target.
 #include <qorient/qorient.hpp>
 #include <qorient/affine.hpp>
+#include <qorient/arcball.hpp>
 #include <qorient/camera.hpp>
 #include <qorient/euler.hpp>
 #include <qorient/polar.hpp>
@@ -124,6 +125,22 @@ std::uint64_t matrix_group(unsigned n) {
 }
 
 
+// Exact cancellations that a fused multiply-add would break (cross(a, a) = fma(a.y, a.z, -a.z a.y) is the rounding
+// error of a product, not 0): the library's target compiles with -ffp-contract=off, and M4F/M7 have FMA.
+template <typename T>
+void float_exact_properties() {
+  for (int i = 0; i < 200; ++i) {
+    const auto f = [] { return T(static_cast<std::int32_t>(next_u32())) * T(4.656612873077392578125e-10); };
+    const vec3<T> a{f(), f(), f()};
+    const vec3<T> c = cross(a, a);
+    FW_CHECK(c.x == T(0) && c.y == T(0) && c.z == T(0));
+    const arcball_point<std::int32_t> p{static_cast<std::int32_t>(next_u32() % 800u),
+                                        static_cast<std::int32_t>(next_u32() % 600u)};
+    const quat<T> q = arcball_rotation<T>(p, p, arcball_viewport<std::int32_t>::from_rect(0, 0, 800, 600)).value;
+    FW_CHECK(q.x == T(0) && q.y == T(0) && q.z == T(0));
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -146,5 +163,7 @@ int main(int argc, char** argv) {
   (void)argv;
 #endif
   fwtest::check_digests(r);
+  float_exact_properties<float>();
+  float_exact_properties<double>();
   return fwtest::finish();
 }

@@ -8,7 +8,7 @@
 // Cortex-M0+; QORIENT_DETAIL_FLOAT_NATIVE) sin, cos, sincos, atan2, asin, acos (and rsqrt on M4F) use the
 // single-precision kernels detail::flt::*_native instead: same bound, same special values, results that may differ
 // from the host's in the last bit. Instructions per call (`ctest -R insns -V` in a cortex-m4f / cortex-m0plus
-// build: QEMU, -O2), double-internal -> native: M4F float sin(0.7) 1469 -> 35, atan2(0.7, -0.3) 2301 -> 106;
+// build: QEMU, -O2), double-internal -> native: M4F float sin(0.7) 1469 -> 39, atan2(0.7, -0.3) 2301 -> 108;
 // M0 sin(0.7) 5308 -> 1364, atan2 5167 -> 3214 (0.7 needs no reduction; each soft-float operation costs ~100
 // instructions on M0, so there the reduction and the exact products are integer code).
 //
