@@ -390,6 +390,21 @@ constexpr fixed<S, I, F> sqrt(fixed<S, I, F> x) noexcept {
   return T::from_raw(detail::saturate<S>(static_cast<detail::i64>(detail::isqrt_round(n))));
 }
 
+namespace detail {
+// rsqrt's exact fix-up of its estimate r: the r with (2r - 1)^2 x <= 2^(e+2) < (2r + 1)^2 x (within 8 steps either
+// way). The comparison out of line on ARMv6-M (its 128-bit products would share one stack frame with the estimate).
+// a^2 x <= t, exact.
+QORIENT_DETAIL_M0_NOINLINE constexpr bool square_times_le(u64 a, u64 x, const u128& t) noexcept {
+  return less_equal(mul_wide(mul_wide(a, a), x), t);
+}
+QORIENT_DETAIL_INLINE constexpr u64 rsqrt_fixup(u64 r, u64 x, unsigned e) noexcept {
+  const u128 target = pow2_wide(e + 2);
+  for (int i = 0; i < 8 && square_times_le(2 * r + 1, x, target); ++i) ++r;
+  for (int i = 0; i < 8 && r > 0 && !square_times_le(2 * r - 1, x, target); ++i) --r;
+  return r;
+}
+}  // namespace detail
+
 // 1 / sqrt(x) correctly rounded (<= 0.5 LSB): an integer estimate fixed up by exact 128-bit comparisons of
 // (2r +- 1)^2 * x against 2^(3F+2). x <= 0 gives max(); results above max() saturate to max().
 template <typename S, typename I, unsigned F>
@@ -411,16 +426,9 @@ constexpr fixed<S, I, F> rsqrt(fixed<S, I, F> x) noexcept {
   const unsigned xexp = e / 2 + m / 2;
   const u64 limit = static_cast<u64>(std::numeric_limits<S>::max());
   if (xexp >= 63) return T::max_value();
-  u64 r = (u64(1) << xexp) / s;
-  if (r > limit + 2) return T::max_value();
-  const detail::u128 target = detail::pow2_wide(e + 2);
-  for (int i = 0; i < 8 && detail::less_equal(detail::mul_wide(detail::mul_wide(2 * r + 1, 2 * r + 1), r_in), target);
-       ++i)
-    ++r;
-  for (int i = 0; i < 8 && r > 0 &&
-                  !detail::less_equal(detail::mul_wide(detail::mul_wide(2 * r - 1, 2 * r - 1), r_in), target);
-       ++i)
-    --r;
+  const u64 r0 = (u64(1) << xexp) / s;
+  if (r0 > limit + 2) return T::max_value();
+  const u64 r = detail::rsqrt_fixup(r0, r_in, e);
   return T::from_raw(r > limit ? std::numeric_limits<S>::max() : static_cast<S>(r));
 }
 
