@@ -125,14 +125,17 @@ std::uint64_t matrix_group(unsigned n) {
 }
 
 
-// Exact cancellations that a fused multiply-add would break (cross(a, a) = fma(a.y, a.z, -a.z a.y) is the rounding
-// error of a product, not 0): the library's target compiles with -ffp-contract=off, and M4F/M7 have FMA.
+// Exact cancellations that a fused multiply-add would break (cross(a, b) with b == a contracted is
+// fma(a.y, b.z, -(a.z b.y)), the rounding error of a product, not 0): the library's target compiles with
+// -ffp-contract=off, and M4F/M7 have FMA.
 template <typename T>
 void float_exact_properties() {
   for (int i = 0; i < 200; ++i) {
     const auto f = [] { return T(static_cast<std::int32_t>(next_u32())) * T(4.656612873077392578125e-10); };
     const vec3<T> a{f(), f(), f()};
-    const vec3<T> c = cross(a, a);
+    vec3<T> b = a;
+    __asm__ volatile("" : "+m"(b));  // b == a, but the compiler cannot merge a.y * b.z with a.z * b.y
+    const vec3<T> c = cross(a, b);
     FW_CHECK(c.x == T(0) && c.y == T(0) && c.z == T(0));
     const arcball_point<std::int32_t> p{static_cast<std::int32_t>(next_u32() % 800u),
                                         static_cast<std::int32_t>(next_u32() % 600u)};

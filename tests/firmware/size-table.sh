@@ -22,8 +22,8 @@ for f in "$src"/tests/firmware/size/*.cpp; do
     for o in -Os -O2; do
       obj="$tmp/$g-$t$o.o"
       # shellcheck disable=SC2086
-      "$cxx" ${cpu[$t]} $o -std=c++17 -ffp-contract=off -Wno-psabi -ffreestanding -fno-exceptions -fno-rtti -ffunction-sections \
-        -fdata-sections -I"$src/lib/include" -c "$f" -o "$obj"
+      "$cxx" ${cpu[$t]} $o -std=c++17 -ffp-contract=off -Wno-psabi -ffreestanding -fno-exceptions -fno-rtti \
+        -ffunction-sections -fdata-sections -I"$src/lib/include" -c "$f" -o "$obj"
       read -r text data bss _ < <("$size" "$obj" | tail -1)
       row="$row | $text"
       db=$((db + data + bss))

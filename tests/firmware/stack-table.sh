@@ -26,8 +26,8 @@ compile() {  # target opt source -> .ci path
   local t=$1 o=$2 f=$3 out
   out="$tmp/$(basename "$f" .cpp)-$t$o"
   # shellcheck disable=SC2086
-  (cd "$tmp" && "$cxx" ${cpu[$t]} "$o" -std=c++17 -ffp-contract=off -Wno-psabi -ffreestanding -fno-exceptions -fno-rtti \
-    -ffunction-sections -DQORIENT_FW_TARGET=1 -I"$src/lib/include" -I"$src/tests/firmware" \
+  (cd "$tmp" && "$cxx" ${cpu[$t]} "$o" -std=c++17 -ffp-contract=off -Wno-psabi -ffreestanding -fno-exceptions \
+    -fno-rtti -ffunction-sections -DQORIENT_FW_TARGET=1 -I"$src/lib/include" -I"$src/tests/firmware" \
     -I"$src/platform/include" -I"$src/platform/firmware/arcball-controller" -fcallgraph-info=su -c "$f" -o "$out.o")
   echo "$out.ci"
 }
@@ -101,8 +101,9 @@ awk -v LIST="$src/tests/firmware/stack-over-512.txt" '
     bad = 0
     for (k in worst) {
       if (worst[k] > 512 && !(k in cap)) { printf "FAIL: %s needs %d bytes (limit 512)\n", k, worst[k]; bad = 1 }
-      if (k in cap && worst[k] > cap[k]) { printf "FAIL: %s needs %d bytes, above its listed %d\n", k, worst[k], cap[k]; bad = 1 }
-      if (k in cap && worst[k] <= 512) { printf "FAIL: %s is within 512 now (%d): remove it from the list\n", k, worst[k]; bad = 1 }
+      if (k in cap && worst[k] > cap[k]) { printf "FAIL: %s needs %d bytes, above its line %d\n", k, worst[k], cap[k]; bad = 1 }
+      if (k in cap && worst[k] <= 512) { printf "FAIL: %s is within 512 now (%d): remove its line\n", k, worst[k]; bad = 1 }
+      else if (k in cap && worst[k] < cap[k]) { printf "FAIL: %s needs %d bytes: lower its line\n", k, worst[k]; bad = 1 }
     }
     for (k in cap) if (!(k in worst)) { printf "FAIL: listed %s is not probed\n", k; bad = 1 }
     exit bad

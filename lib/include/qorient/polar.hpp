@@ -97,14 +97,15 @@ QORIENT_DETAIL_M0_NOINLINE constexpr void cross_cols(const mat3<T>& a, std::size
                                                      std::size_t k) noexcept {
   set_col(c, k, cross(a.col(i), a.col(j)));
 }
-// det a = a0 . (a1 x a2), as determinant() computes it, in two steps.
+// cross(m column i, m column j), one component at a time, and det a = a0 . (a1 x a2) from it: the same sums as
+// cross() and determinant(), in smaller frames.
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr T dp2_of(T a0, T b0, T a1, T b1) noexcept {
   return dp2(a0, b0, a1, b1);
 }
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr vec3<T> cross_of(const mat3<T>& m, std::size_t i, std::size_t j) noexcept {
-  const vec3<T> a = m.col(i), b = m.col(j);  // cross(a, b), one component at a time
+  const vec3<T> a = m.col(i), b = m.col(j);
   return {dp2_of(a.y, b.z, a.z, b.y), dp2_of(a.z, b.x, a.x, b.z), dp2_of(a.x, b.y, a.y, b.x)};
 }
 template <typename T>
@@ -120,8 +121,8 @@ constexpr void swap_cols(mat3<T>& m, std::size_t i, std::size_t j) noexcept {
   }
 }
 
-// One Jacobi rotation of the column pair (p, q) of B making them orthogonal, applied to the same columns of V; false
-// when the pair is already orthogonal to rounding.
+// One Jacobi rotation (svd_rotate) of the column pair (p, q) of B making them orthogonal, applied to the same
+// columns of V; false when the pair is already orthogonal to rounding. Its steps: the Gram entries, the rotation.
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr void svd_gram(const mat3<T>& b, unsigned p, unsigned q, T (&g)[3]) noexcept {
   const vec3<T> bp = b.col(p), bq = b.col(q);
@@ -234,6 +235,7 @@ QORIENT_DETAIL_M0_NOINLINE constexpr void mul_col(const mat3<W>& a, const mat3<W
                                                   mat3<W>& out) noexcept {
   set_col(out, c, a * b.col(c));
 }
+// r = r h and s = sym(a s), in place.
 template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr void right_mul(mat3<W>& r, const mat3<W>& h) noexcept {
   mat3<W> t{};
@@ -294,7 +296,7 @@ QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_from_svd(mat3<W>& r, mat3<
   return {code, si.sweeps};
 }
 
-// The cofactor matrix of a (the transpose of its adjugate) into c.
+// The cofactor matrix of a (the transpose of its adjugate) into c (c not a).
 template <typename W>
 constexpr void cofactors(const mat3<W>& a, mat3<W>& c) noexcept {
   cross_cols(a, 1, 2, c, 0);
@@ -340,7 +342,6 @@ QORIENT_DETAIL_M0_NOINLINE constexpr bool newton_step(mat3<W>& r, bool scaled, W
   return true;
 }
 
-// r = r h and s = sym(a s), in place.
 // S = sym(R^T A) in place (A in s).
 template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr void polar_stretch(const mat3<W>& r, mat3<W>& s) noexcept {
