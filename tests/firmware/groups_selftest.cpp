@@ -125,6 +125,48 @@ std::uint64_t matrix_group(unsigned n) {
 }
 
 
+// The decompositions' other paths and the remaining composite functions: polar and polar_svd of general matrices
+// (reflections half the time), rank 2 and rank 1 ones (the SVD's frame completion), average, slerp_long,
+// inverse_trs and, with q16_16's range, orbit.
+template <typename T>
+std::uint64_t paths_group(unsigned n) {
+  fwtest::digest d;
+  const T half = T(0.5);
+  for (unsigned i = 0; i < n; ++i) {
+    mat3<T> m{};
+    for (T& v : m.m) v = unit_value<T>() * half;
+    for (unsigned k = 0; k < 3; ++k) {
+      if (k == 1)
+        for (std::size_t r = 0; r < 3; ++r) m(r, 2) = (m(r, 0) + m(r, 1)) * half;  // rank 2
+      if (k == 2)
+        for (std::size_t r = 0; r < 3; ++r) m(r, 1) = m(r, 2) = m(r, 0);  // rank 1
+      const polar_decomposition<T> ps[2] = {polar(m), polar_svd(m)};
+      for (const polar_decomposition<T>& p : ps) {
+        add(d, p.rotation), add(d, p.stretch);
+        d.add(static_cast<std::uint64_t>(p.code));
+        d.add(static_cast<std::uint64_t>(p.iterations));
+      }
+    }
+    const quat<T> a = random_unit_quat<T>(), b = random_unit_quat<T>();
+    const quat<T> q[3] = {a, b, a * b};
+    const T w[3] = {T(0.5), T(0.25), T(0.25)};
+    const result<quat<T>> avg = average(q, w);
+    add(d, avg.value);
+    d.add(static_cast<std::uint64_t>(avg.code));
+    add(d, slerp_long(a, b, T(0.4)));
+    const vec3<T> t = random_vec<T>() * T(0.25);
+    add(d, inverse_trs(t, a, vec3<T>{T(1.5), T(0.75), T(1.25)}).value);
+    if constexpr (T::frac_bits <= 16) {
+      // (named first: the order in which a call's arguments are evaluated differs between compilers' targets)
+      const angle_t<T> theta(unit_value<T>() * T(3));
+      const angle_t<T> phi(unit_value<T>());
+      const angle_t<T> roll(unit_value<T>() * T(2));
+      add(d, orbit(t * T(8), T(5), theta, phi, roll));
+    }
+  }
+  return d.h;
+}
+
 // Exact cancellations that a fused multiply-add would break (cross(a, b) with b == a contracted is
 // fma(a.y, b.z, -(a.z b.y)), the rounding error of a product, not 0): the library's target compiles with
 // -ffp-contract=off, and M4F/M7 have FMA.
@@ -155,6 +197,8 @@ int main(int argc, char** argv) {
       {"euler_q2_14", euler_group<q2_14>(96), qorient_golden_groups::euler_q2_14},
       {"euler_q16_16", euler_group<q16_16>(96), qorient_golden_groups::euler_q16_16},
       {"matrix_q16_16", matrix_group(30), qorient_golden_groups::matrix_q16_16},
+      {"paths_q2_30", paths_group<q2_30>(24), qorient_golden_groups::paths_q2_30},
+      {"paths_q16_16", paths_group<q16_16>(24), qorient_golden_groups::paths_q16_16},
   };
 #if !defined(QORIENT_FW_TARGET)
   if (argc > 1 && std::strcmp(argv[1], "--golden") == 0) {
