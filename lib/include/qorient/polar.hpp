@@ -84,7 +84,7 @@ constexpr vec3<T> any_orthogonal(vec3<T> u) noexcept {
 // step do not pile up in one stack frame there, and results are written in place rather than returned through
 // copies (the stack promise of docs/firmware.md); the compiler's choice elsewhere. The same operations either way.
 
-// Column c of m.
+// Column c of m := x.
 template <typename T>
 constexpr void set_col(mat3<T>& m, std::size_t c, const vec3<T>& x) noexcept {
   m.m[3 * c] = x.x;

@@ -391,12 +391,12 @@ constexpr fixed<S, I, F> sqrt(fixed<S, I, F> x) noexcept {
 }
 
 namespace detail {
-// rsqrt's exact fix-up of its estimate r: the r with (2r - 1)^2 x <= 2^(e+2) < (2r + 1)^2 x (within 8 steps either
-// way). The comparison out of line on ARMv6-M (its 128-bit products would share one stack frame with the estimate).
-// a^2 x <= t, exact.
+// a^2 x <= t, exact. Out of line on ARMv6-M: its 128-bit products would share one stack frame with rsqrt's estimate.
 QORIENT_DETAIL_M0_NOINLINE constexpr bool square_times_le(u64 a, u64 x, const u128& t) noexcept {
   return less_equal(mul_wide(mul_wide(a, a), x), t);
 }
+// rsqrt's exact fix-up of its estimate r: the r with (2r - 1)^2 x <= 2^(e+2) < (2r + 1)^2 x (within 8 steps either
+// way).
 QORIENT_DETAIL_INLINE constexpr u64 rsqrt_fixup(u64 r, u64 x, unsigned e) noexcept {
   const u128 target = pow2_wide(e + 2);
   for (int i = 0; i < 8 && square_times_le(2 * r + 1, x, target); ++i) ++r;
