@@ -157,6 +157,7 @@ template <typename T>
 void matrix_rows() {
   gen r;
   stat polar_rs, polar_r, svd_r, lookat, persp, roundtrip, inv, invtrs;
+  stat fw_rs, fw_r, fw_svd_r;  // float computing in float (detail::decomp_work_t<float> on Cortex-M0+/M4F)
   for (int i = 0; i < 5000; ++i) {
     // Polar: A = R K, K SPD with eigenvalues in [0.5, 2].
     const qld q = r.quat_(), qk = r.quat_();
@@ -184,6 +185,21 @@ void matrix_rows() {
     polar_rs.add(e_rs / unit<T>());
     polar_r.add(e_r / unit<T>());
     svd_r.add(e_s / unit<T>());
+    if constexpr (std::is_same<T, float>::value) {
+      mat3<T> fr{}, fs = a, gr{}, gs = a;
+      (void)detail::polar_run<T, T>(fr, fs, true);
+      (void)detail::polar_run<T, T>(gr, gs, false);
+      const mat3<T> frs = fr * fs;
+      ld f_rs = 0, f_r = 0, f_s = 0;
+      for (int k = 0; k < 9; ++k) {
+        f_rs = std::fmax(f_rs, std::fabs(L(frs.m[k]) - L(a.m[k])));
+        f_r = std::fmax(f_r, std::fabs(L(fr.m[k]) - rq.m[k]));
+        f_s = std::fmax(f_s, std::fabs(L(gr.m[k]) - rq.m[k]));
+      }
+      fw_rs.add(f_rs / unit<T>());
+      fw_r.add(f_r / unit<T>());
+      fw_svd_r.add(f_s / unit<T>());
+    }
     // look_at.
     const ld e[3] = {r.uni(-10, 10), r.uni(-10, 10), r.uni(-10, 10)}, c[3] = {r.uni(-10, 10), r.uni(-10, 10),
                                                                               r.uni(-10, 10)};
@@ -235,6 +251,15 @@ void matrix_rows() {
               polar_r.sum / polar_r.n, u, polar_r.n);
   std::printf("| polar_svd: \\|R - R_exact\\| | %s | same | %.3Lg | %.3Lg | %s | %zu |\n", name<T>(), svd_r.max,
               svd_r.sum / svd_r.n, u, svd_r.n);
+  if (fw_rs.n != 0) {
+    const char* w = "float, computing in float (Cortex-M0+, M4F)";
+    std::printf("| polar (Newton): \\|R S - A\\| | %s | same | %.3Lg | %.3Lg | %s | %zu |\n", w, fw_rs.max,
+                fw_rs.sum / fw_rs.n, u, fw_rs.n);
+    std::printf("| polar (Newton): \\|R - R_exact\\| | %s | same | %.3Lg | %.3Lg | %s | %zu |\n", w, fw_r.max,
+                fw_r.sum / fw_r.n, u, fw_r.n);
+    std::printf("| polar_svd: \\|R - R_exact\\| | %s | same | %.3Lg | %.3Lg | %s | %zu |\n", w, fw_svd_r.max,
+                fw_svd_r.sum / fw_svd_r.n, u, fw_svd_r.n);
+  }
   std::printf("| look_at (translation column / 10) | %s | eye, center in [-10, 10]^3, up y | %.3Lg | %.3Lg | %s "
               "| %zu |\n",
               name<T>(), lookat.max, lookat.sum / lookat.n, u, lookat.n);

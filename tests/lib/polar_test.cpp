@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <limits>
 
 #include "rotation_support.hpp"
 
@@ -210,6 +211,104 @@ TEST(PolarFloat, NonFiniteInputIsReported) {
   EXPECT_EQ(qorient::polar(a).code, qorient::status::not_finite);
   EXPECT_EQ(qorient::polar_svd(a).code, qorient::status::not_finite);
   EXPECT_EQ(qorient::polar(a).rotation, qorient::mat3f::identity());
+}
+
+// Float computing in float, as polar and polar_svd do on Cortex-M0+ and M4F (detail::decomp_work_t<float>): the
+// same properties at the same tolerances in ULP(1) as the typed tests (measured: docs/accuracy.md).
+qorient::polar_decomposition<float> polar_in_float(const qorient::mat3f& a, bool newton) {
+  qorient::polar_decomposition<float> p{{}, a, qorient::status::ok, 0};
+  const qorient::detail::polar_info i = qorient::detail::polar_run<float, float>(p.rotation, p.stretch, newton);
+  p.code = i.code;
+  p.iterations = i.iterations;
+  return p;
+}
+
+TEST(PolarFloatComputingInFloat, NewtonAndSvdAgreeReconstructAAndReflect) {
+  rng r(41);
+  ld worst_true = 0;
+  for (int i = 0; i < 2000; ++i) {
+    qld rot;
+    mat3<float> a = random_affine_linear<float>(r, &rot, i % 2 == 1);
+    const bool mirror = i % 4 == 1;
+    if (mirror)
+      for (std::size_t k = 0; k < 3; ++k) a(k, 1) = -a(k, 1);
+    const auto pn = polar_in_float(a, true), ps = polar_in_float(a, false);
+    const auto code = mirror ? qorient::status::not_rotation : qorient::status::ok;
+    ASSERT_EQ(pn.code, code);
+    ASSERT_EQ(ps.code, code);
+    check_factors(a, pn, (mirror ? 16 : 8) * unit<float>(), rs_tol<float>());
+    check_factors(a, ps, rot_tol<float>(), rs_tol<float>());
+    EXPECT_LE(mdiff(pn.rotation, ps.rotation), (mirror ? 16 : 8) * unit<float>());
+    if (!mirror) {
+      const mat3<long double> rq = qorient::to_mat3(quat<long double>{rot.w, rot.x, rot.y, rot.z});
+      for (int k = 0; k < 9; ++k) worst_true = std::fmax(worst_true, std::fabs(to_ld(pn.rotation.m[k]) - rq.m[k]));
+    }
+  }
+  std::printf("[ worst ] float computing in float: |R - R_exact| %.3Lg ULP(1)\n", worst_true / unit<float>());
+  EXPECT_LE(worst_true, 8 * unit<float>());
+  const mat3<float> rank2 = mat3<float>::from_rows(1, 2, 0, 2, 4, 0, 0, 0, 1);
+  for (const auto& p : {polar_in_float(rank2, true), polar_in_float(rank2, false)}) {
+    EXPECT_EQ(p.code, qorient::status::zero_length);
+    EXPECT_LE(mdiff(p.rotation * p.stretch, rank2), 64 * unit<float>());
+  }
+}
+
+// A 2^k changes S to 2^k S exactly (to 1 ULP where 2^k S is subnormal) and leaves R and the status (the decomposition scales A to [1, 2) first): at
+// scales where determinants and A^T A would leave the format (double 1e100 gave NaN before), and for float
+// computing in float (A ~ 1e13 lost the Newton path).
+template <typename T, typename F>
+void check_scales(F decompose, const int (&ks)[6]) {
+  rng r(47);
+  for (int i = 0; i < 40; ++i) {
+    mat3<T> a = random_affine_linear<T>(r, nullptr, true);
+    if (i % 2)
+      for (std::size_t k = 0; k < 3; ++k) a(k, 0) = -a(k, 0);
+    for (const bool newton : {true, false}) {
+      const auto p = decompose(a, newton);
+      for (const int k : ks) {
+        mat3<T> b = a;
+        bool exact = true;
+        for (T& v : b.m) {
+          const T u = v;
+          v = std::ldexp(v, k);
+          exact = exact && std::ldexp(v, -k) == u;
+        }
+        if (!exact) continue;  // an entry went subnormal: not the same matrix
+        const auto q = decompose(b, newton);
+        EXPECT_EQ(q.code, p.code) << k;
+        EXPECT_EQ(q.rotation, p.rotation) << k;
+        for (int j = 0; j < 9; ++j) {
+          const T e = std::ldexp(p.stretch.m[j], k);
+          if (std::fabs(e) >= std::numeric_limits<T>::min())
+            EXPECT_EQ(q.stretch.m[j], e) << k;
+          else  // subnormal: S is scaled back in two steps, which may round twice
+            EXPECT_LE(std::fabs(q.stretch.m[j] - e), std::numeric_limits<T>::denorm_min()) << k;
+        }
+      }
+    }
+  }
+}
+TEST(PolarScale, ExtremeScalesScaleOnlyTheStretch) {
+  check_scales<double>([](const qorient::mat3d& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); },
+                       {-1000, -400, -60, 60, 400, 1000});
+  check_scales<float>([](const qorient::mat3f& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); },
+                      {-120, -60, -20, 20, 60, 120});
+  check_scales<float>(polar_in_float, {-120, -60, -20, 20, 60, 120});
+}
+// |A|_2 beyond the format: S is not representable: not_finite, R = S = I (never inf or NaN in a factor).
+TEST(PolarScale, StretchBeyondTheFormatIsReported) {
+  const float c = 0.9f * std::numeric_limits<float>::max();
+  const mat3<float> a = mat3<float>::from_rows(c, 0, 0, c, 0, 0, c, 0, 0);  // S(0, 0) = sqrt(3) c
+  for (const auto& p : {qorient::polar(a), qorient::polar_svd(a), polar_in_float(a, true), polar_in_float(a, false)}) {
+    EXPECT_EQ(p.code, qorient::status::not_finite);
+    EXPECT_EQ(p.rotation, qorient::mat3f::identity());
+    EXPECT_EQ(p.stretch, qorient::mat3f::identity());
+  }
+  const mat3<float> big = mat3<float>::from_rows(c, 0, 0, 0, c, 0, 0, 0, c);  // S = A: in range
+  for (const auto& p : {qorient::polar(big), polar_in_float(big, true), polar_in_float(big, false)}) {
+    EXPECT_EQ(p.code, qorient::status::ok);
+    EXPECT_EQ(p.stretch, big);
+  }
 }
 
 TYPED_TEST(Polar, InterpolateAffineReproducesEndpoints) {

@@ -395,6 +395,41 @@ TYPED_TEST(Slerp, AverageOfSpreadAroundACentreIsTheCentre) {
   }
 }
 
+// Float computing in float, as average does on Cortex-M0+ and M4F (detail::decomp_work_t<float>): the two checks
+// above at float's tolerances.
+TEST(SlerpFloatComputingInFloat, AverageIsMarkleysEigenvector) {
+  const ld psi = 1.3L, w0 = 0.75L, w1 = 0.25L;
+  const quat<float> qs[2] = {quat<float>::identity(), from_ld<float>(qld{std::cos(psi), 0, 0, std::sin(psi)})};
+  const float w[2] = {float(w0), float(w1)};
+  const auto av = qorient::detail::average_in<float>(qs, w, 2);
+  ASSERT_TRUE(av.ok());
+  const ld am = std::atan2(w1 * std::sin(2 * psi), w0 + w1 * std::cos(2 * psi)) / 2;
+  EXPECT_LE(qdiff(to_ld(av.value), qld{std::cos(am), 0, 0, std::sin(am)}), 16 * unit<float>());
+  rng r(12);
+  ld worst = 0;
+  for (int k = 0; k < 200; ++k) {
+    const qld c = r.unit_quat();
+    quat<float> q6[6];
+    float w6[6];
+    const vld axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (int i = 0; i < 6; ++i) {
+      qld q = mul(c, axis_angle_ld(axes[i / 2], (i % 2 ? -1 : 1) * 0.8L));
+      if (i == 3) q = neg(q);
+      q6[i] = from_ld<float>(q);
+      w6[i] = float(i < 2 ? 0.3L : 0.1L);
+    }
+    const auto a = qorient::detail::average_in<float>(q6, w6, 6);
+    ASSERT_TRUE(a.ok());
+    const auto d = qorient::detail::average_in<double>(q6, w6, 6);  // the host's working type
+    worst = std::fmax(worst, rot_angle(to_ld(a.value), c));
+    EXPECT_LE(rot_angle(to_ld(a.value), to_ld(d.value)), 64 * unit<float>());
+  }
+  std::printf("[ worst ] float average computing in float: %.3Lg rad from the centre\n", worst);
+  EXPECT_LE(worst, 1e-6L + 64 * unit<float>());
+  const float wz[2] = {0, 0};
+  EXPECT_EQ(qorient::detail::average_in<float>(qs, wz, 2).code, qorient::status::zero_length);
+}
+
 TYPED_TEST(Slerp, RigidInterpolationLerpsPositionAndSlerpsRotation) {
   using T = TypeParam;
   using qorient::vec3;

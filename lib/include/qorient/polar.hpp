@@ -414,29 +414,84 @@ QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_newton(mat3<W>& r, mat3<W>
   return {det0 > W(0) ? status::ok : status::not_rotation, k + 1};  // not_rotation: the caller applies polar_reflect
 }
 
-// Either method in place, in T (A in s on entry; R in r, S in s on return); float computes in double.
-template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_run(mat3<T>& r, mat3<T>& s, bool newton) noexcept {
-  using W = interp_work_t<T>;
-  if (!finite_mat(s)) {
-    r = mat3<T>::identity();
-    s = mat3<T>::identity();
-    return {status::not_finite, 0};
+// Float and double: A is scaled by 2^-e, its largest magnitude into [1, 2), before either method and S by 2^e
+// after (exact, R unchanged), so that determinants, cofactors and A^T A stay in range at every finite scale: without
+// it double A ~ 1e100 gave NaN and float computing in float A ~ 1e13 lost the Newton path.
+// floor(log2 m) for finite m > 0.
+template <typename W>
+constexpr int binary_exponent(W m) noexcept {
+  if constexpr (sizeof(W) == 4) {
+    const std::uint32_t b = flt::to_bits(m) & 0x7fffffffu;
+    return b < 0x00800000u ? binary_exponent(m * W(0x1p64)) - 64 : static_cast<int>(b >> 23) - 127;
+  } else {
+    const std::uint64_t b = flt::to_bits(m) & 0x7fffffffffffffffull;
+    return b < 0x0010000000000000ull ? binary_exponent(m * W(0x1p64)) - 64 : static_cast<int>(b >> 52) - 1023;
   }
-  if constexpr (std::is_same<W, T>::value) {
-    polar_info i{status::ok, 0};
-    if (newton) i = polar_newton(r, s);
-    if (i.iterations == 0) i = polar_from_svd(r, s);
-    else if (i.code == status::not_rotation) polar_reflect(r, s);
+}
+// 2^n, |n| <= 126 (float) or 1022 (double), exact.
+template <typename W>
+constexpr W pow2_of(int n) noexcept {
+  if constexpr (sizeof(W) == 4) {
+    return flt::f32(static_cast<std::uint32_t>(n + 127) << 23);
+  } else {
+    return flt::pow2(n);
+  }
+}
+// a * 2^n in two exact steps (2^n itself may not be representable); rounds once if the result is subnormal.
+template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr void scale_pow2(mat3<W>& a, int n) noexcept {
+  const W f1 = pow2_of<W>(n / 2), f2 = pow2_of<W>(n - n / 2);
+  for (std::size_t i = 0; i < 9; ++i) a.m[i] = a.m[i] * f1 * f2;
+}
+// Scales a (finite) to largest magnitude [1, 2); returns e (0 for the zero matrix).
+template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr int scale_to_unit(mat3<W>& a) noexcept {
+  W m = W(0);
+  for (std::size_t i = 0; i < 9; ++i) m = max(m, abs(a.m[i]));
+  if (!(m > W(0))) return 0;
+  const int e = binary_exponent(m);
+  if (e != 0) scale_pow2(a, -e);
+  return e;
+}
+// Either method in place, in W (scaled, when floating point), R into r and S into s.
+template <typename W>
+QORIENT_DETAIL_INLINE constexpr polar_info polar_methods(mat3<W>& r, mat3<W>& s, bool newton) noexcept {
+  int e = 0;
+  if constexpr (!fixed_v<W>) e = scale_to_unit(s);
+  polar_info i{status::ok, 0};
+  if (newton) i = polar_newton(r, s);
+  if (i.iterations == 0) i = polar_from_svd(r, s);
+  else if (i.code == status::not_rotation) polar_reflect(r, s);
+  if constexpr (!fixed_v<W>) {
+    if (e != 0) scale_pow2(s, e);
+  }
+  return i;
+}
+
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_not_finite(mat3<T>& r, mat3<T>& s) noexcept {
+  r = mat3<T>::identity();
+  s = mat3<T>::identity();
+  return {status::not_finite, 0};
+}
+
+// Either method in place, in W (A in s on entry; R in r, S in s on return): decomp_work_t<T>, float in double
+// where double is hardware. S beyond T's range (|A| near the largest finite T): status not_finite, R = S = I.
+template <typename T, typename W = decomp_work_t<T>>
+QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_run(mat3<T>& r, mat3<T>& s, bool newton) noexcept {
+  if (!finite_mat(s)) return polar_not_finite(r, s);
+  if constexpr (fixed_v<T>) {
+    return polar_methods(r, s, newton);
+  } else if constexpr (std::is_same<W, T>::value) {
+    const polar_info i = polar_methods(r, s, newton);
+    if (!finite_mat(s)) return polar_not_finite(r, s);
     return i;
   } else {
     mat3<W> rw{}, sw = mat3_cast<W>(s);
-    polar_info i{status::ok, 0};
-    if (newton) i = polar_newton(rw, sw);
-    if (i.iterations == 0) i = polar_from_svd(rw, sw);
-    else if (i.code == status::not_rotation) polar_reflect(rw, sw);
+    const polar_info i = polar_methods(rw, sw, newton);
     r = mat3_cast<T>(rw);
     s = mat3_cast<T>(sw);
+    if (!finite_mat(s)) return polar_not_finite(r, s);
     return i;
   }
 }

@@ -56,6 +56,23 @@ struct interp_work<float> {
 };
 template <typename T>
 using interp_work_t = typename interp_work<T>::type;
+// The type the matrix decompositions (polar, polar_svd, the polar parts of interpolate_affine, average) work in:
+// float in double where double arithmetic is in hardware (hosts, Cortex-M7), in float itself on 32-bit ARM without
+// it (QORIENT_DETAIL_FLOAT_NATIVE: Cortex-M0+, M4F), where double matrices and the soft-float double atan2 of the
+// Jacobi sweeps took up to 1240 bytes of stack on M0+ (docs/firmware.md); float then meets the bounds the host
+// measures for that path (detail::polar_run<float, float>, detail::average_in<float>; docs/accuracy.md).
+template <typename T>
+struct decomp_work {
+  using type = interp_work_t<T>;
+};
+#if defined(QORIENT_DETAIL_FLOAT_NATIVE)
+template <>
+struct decomp_work<float> {
+  using type = float;
+};
+#endif
+template <typename T>
+using decomp_work_t = typename decomp_work<T>::type;
 
 template <typename W, typename T>
 constexpr quat<W> quat_cast(quat<T> q) noexcept {
@@ -643,6 +660,17 @@ QORIENT_DETAIL_M0_NOINLINE constexpr result<quat<T>> average_pick(const W (&m)[4
   }
   return r;
 }
+// average computing in W (detail::decomp_work_t<T> for the public function).
+template <typename W, typename T>
+constexpr result<quat<T>> average_in(const quat<T>* q, const T* w, std::size_t n) noexcept {
+  if (n == 0 || q == nullptr || w == nullptr) return {quat<T>::identity(), status::zero_length};
+  W m[4][4] = {};
+  const status s = average_matrix(q, w, n, m);
+  if (s != status::ok) return {quat<T>::identity(), s};
+  W v[4][4] = {};
+  jacobi_eigen<W, 4>(m, v);
+  return average_pick(m, v, q[0]);
+}
 }  // namespace detail
 
 // Weighted average rotation by Markley's method (Markley, Cheng, Crassidis, Oshman, "Averaging Quaternions",
@@ -654,14 +682,7 @@ QORIENT_DETAIL_M0_NOINLINE constexpr result<quat<T>> average_pick(const W (&m)[4
 // 64 bits and scaled by a power of two into T's range before the sweeps (any n).
 template <typename T>
 constexpr result<quat<T>> average(const quat<T>* q, const T* w, std::size_t n) noexcept {
-  using W = detail::interp_work_t<T>;
-  if (n == 0 || q == nullptr || w == nullptr) return {quat<T>::identity(), status::zero_length};
-  W m[4][4] = {};
-  const status s = detail::average_matrix(q, w, n, m);
-  if (s != status::ok) return {quat<T>::identity(), s};
-  W v[4][4] = {};
-  detail::jacobi_eigen<W, 4>(m, v);
-  return detail::average_pick(m, v, q[0]);
+  return detail::average_in<detail::decomp_work_t<T>>(q, w, n);
 }
 template <typename T, std::size_t N>
 constexpr result<quat<T>> average(const quat<T> (&q)[N], const T (&w)[N]) noexcept {

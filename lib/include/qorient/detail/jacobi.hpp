@@ -14,24 +14,39 @@ namespace detail {
 // The rotation (c, s) that zeroes a[p][q] of a symmetric 2x2 block: tan(2 z) = 2 a_pq / (a_qq - a_pp), |2 z| <= pi/2.
 // (Rutishauser's t = tan z = sign(r) / (|r| + sqrt(r^2 + 1)) was measured no better in double: |RS - A| of the
 // SVD polar 17 ULP(1) against 10 with this one.)
+// sincos(z) for |z| <= pi/4 (float, double): half_sincos's results without its large-angle path; out of line on
+// ARMv6-M, beside the angle's atan2 rather than above it.
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr sin_cos<T> jacobi_sincos(T z) noexcept {
+  return sincos_bounded(z);
+}
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr sin_cos<T> jacobi_angle(T app, T aqq, T apq) noexcept {
   const T half = scalar_traits<T>::from(0.5);
   const T d = sp2(aqq, half, -app, half);
   const angle_t<T> two_z = d < T(0) ? atan2(-apq, -d) : atan2(apq, d);
-  return half_sincos<T>(two_z);
+  if constexpr (fixed_v<T>) {
+    return half_sincos<T>(two_z);
+  } else {
+    return jacobi_sincos(two_z * T(0.5));
+  }
 }
 
 // True when a[p][q] no longer matters: (fixed) within 1 LSB of zero, (float) below eps * sqrt(|a_pp a_qq|)
-// (relative accuracy of the small eigenvalues, Demmel & Veselic 1992).
+// (relative accuracy of the small eigenvalues, Demmel & Veselic 1992). The float test is out of line on ARMv6-M
+// (its soft-float products would sit in jacobi_rotate's frame, above the angle's atan2).
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr bool jacobi_negligible_float(T app, T aqq, T apq) noexcept {
+  const T e = scalar_traits<T>::epsilon();
+  return apq * apq <= e * e * abs(app * aqq) && abs(apq) <= e * (abs(app) + abs(aqq));
+}
 template <typename T>
 constexpr bool jacobi_negligible(T app, T aqq, T apq) noexcept {
   if (apq == T(0)) return true;
   if constexpr (fixed_v<T>) {
     return abs(apq) <= scalar_traits<T>::epsilon();
   } else {
-    const T e = scalar_traits<T>::epsilon();
-    return apq * apq <= e * e * abs(app * aqq) && abs(apq) <= e * (abs(app) + abs(aqq));
+    return jacobi_negligible_float(app, aqq, apq);
   }
 }
 
