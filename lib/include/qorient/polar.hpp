@@ -12,10 +12,13 @@
 //   rank-deficient A            status zero_length: R completes the image's frame to a proper rotation (any
 //                               completion when rank <= 1), S positive semi-definite;
 //   non-finite A (float)        status not_finite, R = S = identity.
-// Float computes in double and rounds once; fixed (q16_16) in T with exact sums of products: columns of A must
-// satisfy |column|^2 < 32768. Measured worst error (qorient_accuracy_interp; A = R K, K SPD with eigenvalues in
-// [0.5, 2]): |R S - A| float 2 ULP(1), double 4 ULP(1), q16_16 6 LSB; |R - R_exact| Newton float 0.48 ULP, double
-// 1.35 ULP, q16_16 2.4 LSB; SVD 0.48 ULP, 2.4 ULP, 4.9 LSB. Newton converges in <= 6 steps on these inputs.
+// Float computes in double and rounds once where double is hardware (hosts, Cortex-M7), in float on Cortex-M0+ and
+// M4F (detail::decomp_work_t); float and double scale A by a power of two first, so any finite A works (S beyond
+// the format: not_finite). Fixed (q16_16) computes in T with exact sums of products: columns of A must satisfy
+// |column|^2 < 32768. Measured worst error (qorient_accuracy_interp; A = R K, K SPD with eigenvalues in [0.5, 2]):
+// |R S - A| float 2 ULP(1) (computing in float 4), double 4 ULP(1), q16_16 6 LSB; |R - R_exact| Newton float 0.48
+// ULP (1.34), double 1.35 ULP, q16_16 2.4 LSB; SVD 0.48 ULP (2.31), 2.4 ULP, 4.9 LSB. Newton converges in <= 6
+// steps on these inputs.
 #ifndef QORIENT_POLAR_HPP
 #define QORIENT_POLAR_HPP
 
