@@ -186,15 +186,13 @@ void matrix_rows() {
     polar_r.add(e_r / unit<T>());
     svd_r.add(e_s / unit<T>());
     if constexpr (std::is_same<T, float>::value) {
-      mat3<T> fr{}, fs = a, gr{}, gs = a;
-      (void)detail::polar_run<T, T>(fr, fs, true);
-      (void)detail::polar_run<T, T>(gr, gs, false);
-      const mat3<T> frs = fr * fs;
+      const polar_decomposition<T> f = detail::polar_in<T>(a, true), g = detail::polar_in<T>(a, false);
+      const mat3<T> frs = f.rotation * f.stretch;
       ld f_rs = 0, f_r = 0, f_s = 0;
       for (int k = 0; k < 9; ++k) {
         f_rs = std::fmax(f_rs, std::fabs(L(frs.m[k]) - L(a.m[k])));
-        f_r = std::fmax(f_r, std::fabs(L(fr.m[k]) - rq.m[k]));
-        f_s = std::fmax(f_s, std::fabs(L(gr.m[k]) - rq.m[k]));
+        f_r = std::fmax(f_r, std::fabs(L(f.rotation.m[k]) - rq.m[k]));
+        f_s = std::fmax(f_s, std::fabs(L(g.rotation.m[k]) - rq.m[k]));
       }
       fw_rs.add(f_rs / unit<T>());
       fw_r.add(f_r / unit<T>());

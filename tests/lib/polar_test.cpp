@@ -216,11 +216,7 @@ TEST(PolarFloat, NonFiniteInputIsReported) {
 // Float computing in float, as polar and polar_svd do on Cortex-M0+ and M4F (detail::decomp_work_t<float>): the
 // same properties at the same tolerances in ULP(1) as the typed tests (measured: docs/accuracy.md).
 qorient::polar_decomposition<float> polar_in_float(const qorient::mat3f& a, bool newton) {
-  qorient::polar_decomposition<float> p{{}, a, qorient::status::ok, 0};
-  const qorient::detail::polar_info i = qorient::detail::polar_run<float, float>(p.rotation, p.stretch, newton);
-  p.code = i.code;
-  p.iterations = i.iterations;
-  return p;
+  return qorient::detail::polar_in<float>(a, newton);
 }
 
 TEST(PolarFloatComputingInFloat, NewtonAndSvdAgreeReconstructAAndReflect) {

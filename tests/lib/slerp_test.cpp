@@ -374,6 +374,20 @@ TYPED_TEST(Slerp, AverageIsMarkleysEigenvectorAndDiffersFromBiasedBlend) {
   EXPECT_GT(std::fabs(am - ab), 0.05L);  // the blend is pulled ~4 degrees (4D) away from the mean
 }
 
+// Six rotations spread symmetrically about c (0.8 rad either way about each axis, one of them negated), weighted
+// 0.3, 0.3, 0.1, ...: their average is c.
+template <typename T>
+void spread_around(const qld& c, quat<T> (&qs)[6], T (&w)[6]) {
+  const vld axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (int i = 0; i < 6; ++i) {
+    const qld d = axis_angle_ld(axes[i / 2], (i % 2 ? -1 : 1) * 0.8L);  // symmetric pairs
+    qld q = mul(c, d);
+    if (i == 3) q = neg(q);  // sign must not matter
+    qs[i] = from_ld<T>(q);
+    w[i] = from_ld<T>(i < 2 ? 0.3L : 0.1L);
+  }
+}
+
 TYPED_TEST(Slerp, AverageOfSpreadAroundACentreIsTheCentre) {
   using T = TypeParam;
   rng r(12);
@@ -381,14 +395,7 @@ TYPED_TEST(Slerp, AverageOfSpreadAroundACentreIsTheCentre) {
     const qld c = r.unit_quat();
     quat<T> qs[6];
     T w[6];
-    const vld axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    for (int i = 0; i < 6; ++i) {
-      const qld d = axis_angle_ld(axes[i / 2], (i % 2 ? -1 : 1) * 0.8L);  // symmetric pairs
-      qld q = mul(c, d);
-      if (i == 3) q = neg(q);  // sign must not matter
-      qs[i] = from_ld<T>(q);
-      w[i] = from_ld<T>(i < 2 ? 0.3L : 0.1L);
-    }
+    spread_around(c, qs, w);
     const auto av = qorient::average(qs, w);
     ASSERT_TRUE(av.ok());
     EXPECT_LE(rot_angle(to_ld(av.value), c), 1e-6L + 64 * unit<T>());
@@ -411,13 +418,7 @@ TEST(SlerpFloatComputingInFloat, AverageIsMarkleysEigenvector) {
     const qld c = r.unit_quat();
     quat<float> q6[6];
     float w6[6];
-    const vld axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    for (int i = 0; i < 6; ++i) {
-      qld q = mul(c, axis_angle_ld(axes[i / 2], (i % 2 ? -1 : 1) * 0.8L));
-      if (i == 3) q = neg(q);
-      q6[i] = from_ld<float>(q);
-      w6[i] = float(i < 2 ? 0.3L : 0.1L);
-    }
+    spread_around(c, q6, w6);
     const auto a = qorient::detail::average_in<float>(q6, w6, 6);
     ASSERT_TRUE(a.ok());
     const auto d = qorient::detail::average_in<double>(q6, w6, 6);  // the host's working type

@@ -499,6 +499,16 @@ QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_run(mat3<T>& r, mat3<T>& s
   }
 }
 
+// polar (newton) or polar_svd computing in W (decomp_work_t<T> for the public functions).
+template <typename W, typename T>
+constexpr polar_decomposition<T> polar_in(const mat3<T>& a, bool newton) noexcept {
+  polar_decomposition<T> p{{}, a, status::ok, 0};
+  const polar_info i = polar_run<T, W>(p.rotation, p.stretch, newton);
+  p.code = i.code;
+  p.iterations = i.iterations;
+  return p;
+}
+
 // The rotation of the polar decomposition of m's linear part as a quaternion (into q) and its stretch (into s).
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr status polar_parts(const mat4<T>& m, quat<T>& q, mat3<T>& s) noexcept {
@@ -542,21 +552,13 @@ QORIENT_DETAIL_M0_NOINLINE constexpr void affine_blend(const quat<T>& q, const m
 // Rank-deficient input goes to the SVD method (the Newton step needs R^-1).
 template <typename T>
 constexpr polar_decomposition<T> polar(const mat3<T>& a) noexcept {
-  polar_decomposition<T> p{{}, a, status::ok, 0};
-  const detail::polar_info i = detail::polar_run(p.rotation, p.stretch, true);
-  p.code = i.code;
-  p.iterations = i.iterations;
-  return p;
+  return detail::polar_in<detail::decomp_work_t<T>>(a, true);
 }
 
 // Polar decomposition from the 3x3 SVD (one-sided Jacobi sweeps). Same defined results as polar().
 template <typename T>
 constexpr polar_decomposition<T> polar_svd(const mat3<T>& a) noexcept {
-  polar_decomposition<T> p{{}, a, status::ok, 0};
-  const detail::polar_info i = detail::polar_run(p.rotation, p.stretch, false);
-  p.code = i.code;
-  p.iterations = i.iterations;
-  return p;
+  return detail::polar_in<detail::decomp_work_t<T>>(a, false);
 }
 
 // Interpolates two affine matrices (SEED-NOTES, seven steps): translations t1, t2 and stretches S1, S2 (from

@@ -60,7 +60,7 @@ using interp_work_t = typename interp_work<T>::type;
 // float in double where double arithmetic is in hardware (hosts, Cortex-M7), in float itself on 32-bit ARM without
 // it (QORIENT_DETAIL_FLOAT_NATIVE: Cortex-M0+, M4F), where double matrices and the soft-float double atan2 of the
 // Jacobi sweeps took up to 1240 bytes of stack on M0+ (docs/firmware.md); float then meets the bounds the host
-// measures for that path (detail::polar_run<float, float>, detail::average_in<float>; docs/accuracy.md).
+// measures for that path (detail::polar_in<float>, detail::average_in<float>; docs/accuracy.md).
 template <typename T>
 struct decomp_work {
   using type = interp_work_t<T>;

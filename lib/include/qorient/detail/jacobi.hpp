@@ -11,15 +11,15 @@
 namespace qorient {
 namespace detail {
 
-// The rotation (c, s) that zeroes a[p][q] of a symmetric 2x2 block: tan(2 z) = 2 a_pq / (a_qq - a_pp), |2 z| <= pi/2.
-// (Rutishauser's t = tan z = sign(r) / (|r| + sqrt(r^2 + 1)) was measured no better in double: |RS - A| of the
-// SVD polar 17 ULP(1) against 10 with this one.)
 // sincos(z) for |z| <= pi/4 (float, double): half_sincos's results without its large-angle path; out of line on
 // ARMv6-M, beside the angle's atan2 rather than above it.
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr sin_cos<T> jacobi_sincos(T z) noexcept {
   return sincos_bounded(z);
 }
+// The rotation (c, s) that zeroes a[p][q] of a symmetric 2x2 block: tan(2 z) = 2 a_pq / (a_qq - a_pp), |2 z| <= pi/2.
+// (Rutishauser's t = tan z = sign(r) / (|r| + sqrt(r^2 + 1)) was measured no better in double: |RS - A| of the
+// SVD polar 17 ULP(1) against 10 with this one.)
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr sin_cos<T> jacobi_angle(T app, T aqq, T apq) noexcept {
   const T half = scalar_traits<T>::from(0.5);

@@ -871,7 +871,7 @@ constexpr float cos_native(float x) noexcept {
 // |x| <= 6144 (native_trig_max) only: sincos_native without the path beyond, whose double reduction is the deepest
 // stack of the float functions on Cortex-M0+ (detail::sincos_bounded).
 template <bool IntReduce = native_int_reduce>
-constexpr sin_cos<float> sincos_native_in_domain(float x) noexcept {
+QORIENT_DETAIL_FLT_INLINE constexpr sin_cos<float> sincos_native_in_domain(float x) noexcept {
   const std::uint32_t ax = to_bits(x) & 0x7fffffffu;
   if (ax < 0x39800000u) return {x, 1.0f};
   const reduced_ff q = reduce_sel<IntReduce>(x);
@@ -880,12 +880,8 @@ constexpr sin_cos<float> sincos_native_in_domain(float x) noexcept {
 }
 template <bool IntReduce = native_int_reduce>
 constexpr sin_cos<float> sincos_native(float x) noexcept {
-  const std::uint32_t ax = to_bits(x) & 0x7fffffffu;
-  if (ax < 0x39800000u) return {x, 1.0f};
-  if (ax > native_trig_max) return sincos_beyond_native(x);
-  const reduced_ff q = reduce_sel<IntReduce>(x);
-  const float s = ksin_native(q.y, q.yy), c = kcos_native<IntReduce>(q.y, q.yy);
-  return {flip_sign_f((q.n & 1) ? c : s, (q.n & 2) != 0), flip_sign_f((q.n & 1) ? s : c, ((q.n + 1) & 2) != 0)};
+  if ((to_bits(x) & 0x7fffffffu) > native_trig_max) return sincos_beyond_native(x);
+  return sincos_native_in_domain<IntReduce>(x);
 }
 
 // atan(j/32), j = 8..32, as hi + lo.
