@@ -417,9 +417,10 @@ QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_newton(mat3<W>& r, mat3<W>
   return {det0 > W(0) ? status::ok : status::not_rotation, k + 1};  // not_rotation: the caller applies polar_reflect
 }
 
-// Float and double: A is scaled by 2^-e, its largest magnitude into [1, 2), before either method and S by 2^e
-// after (exact, R unchanged), so that determinants, cofactors and A^T A stay in range at every finite scale: without
-// it double A ~ 1e100 gave NaN and float computing in float A ~ 1e13 lost the Newton path.
+// Computing in T itself (double; float on M0+/M4F): A is scaled by 2^-e, its largest magnitude into [1, 2), before
+// either method and S by 2^e after (exact, R unchanged), so that determinants, cofactors and A^T A stay in range at
+// every finite scale: without it double A ~ 1e100 gave NaN and float computing in float A ~ 1e13 lost the Newton
+// path.
 // floor(log2 m) for finite m > 0.
 template <typename W>
 constexpr int binary_exponent(W m) noexcept {
@@ -456,18 +457,13 @@ QORIENT_DETAIL_M0_NOINLINE constexpr int scale_to_unit(mat3<W>& a) noexcept {
   if (e != 0) scale_pow2(a, -e);
   return e;
 }
-// Either method in place, in W (scaled, when floating point), R into r and S into s.
+// Either method in place, in W, R into r and S into s.
 template <typename W>
 QORIENT_DETAIL_INLINE constexpr polar_info polar_methods(mat3<W>& r, mat3<W>& s, bool newton) noexcept {
-  int e = 0;
-  if constexpr (!fixed_v<W>) e = scale_to_unit(s);
   polar_info i{status::ok, 0};
   if (newton) i = polar_newton(r, s);
   if (i.iterations == 0) i = polar_from_svd(r, s);
   else if (i.code == status::not_rotation) polar_reflect(r, s);
-  if constexpr (!fixed_v<W>) {
-    if (e != 0) scale_pow2(s, e);
-  }
   return i;
 }
 
@@ -486,10 +482,12 @@ QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_run(mat3<T>& r, mat3<T>& s
   if constexpr (fixed_v<T>) {
     return polar_methods(r, s, newton);
   } else if constexpr (std::is_same<W, T>::value) {
+    const int e = scale_to_unit(s);
     const polar_info i = polar_methods(r, s, newton);
+    if (e != 0) scale_pow2(s, e);
     if (!finite_mat(s)) return polar_not_finite(r, s);
     return i;
-  } else {
+  } else {  // float in double: no scaling needed (a float A's determinant and A^T A are far inside double's range)
     mat3<W> rw{}, sw = mat3_cast<W>(s);
     const polar_info i = polar_methods(rw, sw, newton);
     r = mat3_cast<T>(rw);
