@@ -75,14 +75,6 @@ constexpr void symmetric_part_into(const mat3<T>& s, mat3<T>& r) noexcept {
     for (std::size_t j = 0; j < 3; ++j) r(i, j) = sp2(s(i, j), half, s(j, i), half);
 }
 
-// A unit vector orthogonal to unit u: u x e_k for the basis axis of u's smallest |component|.
-template <typename T>
-constexpr vec3<T> any_orthogonal(vec3<T> u) noexcept {
-  const T ax = abs(u.x), ay = abs(u.y), az = abs(u.z);
-  const vec3<T> e = (ax <= ay && ax <= az) ? vec3<T>::unit_x() : (ay <= az) ? vec3<T>::unit_y() : vec3<T>::unit_z();
-  return normalize(cross(u, e)).value;
-}
-
 // The stages of the decompositions: out of line on ARMv6-M (Cortex-M0/M0+), so that the 64-bit temporaries of each
 // step do not pile up in one stack frame there, and results are written in place rather than returned through
 // copies (the stack promise of docs/firmware.md); the compiler's choice elsewhere. The same operations either way.
@@ -95,11 +87,6 @@ constexpr void set_col(mat3<T>& m, std::size_t c, const vec3<T>& x) noexcept {
   m.m[3 * c + 2] = x.z;
 }
 // Column k of c = column i x column j of a (c may be a).
-template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr void cross_cols(const mat3<T>& a, std::size_t i, std::size_t j, mat3<T>& c,
-                                                     std::size_t k) noexcept {
-  set_col(c, k, cross(a.col(i), a.col(j)));
-}
 // cross(m column i, m column j), one component at a time, and det a = a0 . (a1 x a2) from it: the same sums as
 // cross() and determinant(), in smaller frames.
 template <typename T>
@@ -110,6 +97,11 @@ template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr vec3<T> cross_of(const mat3<T>& m, std::size_t i, std::size_t j) noexcept {
   const vec3<T> a = m.col(i), b = m.col(j);
   return {dp2_of(a.y, b.z, a.z, b.y), dp2_of(a.z, b.x, a.x, b.z), dp2_of(a.x, b.y, a.y, b.x)};
+}
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void cross_cols(const mat3<T>& a, std::size_t i, std::size_t j, mat3<T>& c,
+                                                     std::size_t k) noexcept {
+  set_col(c, k, cross_of(a, i, j));
 }
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr T det_of(const mat3<T>& a) noexcept {
@@ -183,9 +175,19 @@ template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr void normalize_col(mat3<T>& b, std::size_t c) noexcept {
   set_col(b, c, normalize(b.col(c)).value);
 }
+// Column 1 := the unit vector column 0 x e_k, e_k the basis axis of column 0's smallest |component| (column 0
+// unit): the cross product and the normalisation in separate frames.
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr void orthogonal_col(mat3<T>& b) noexcept {
-  set_col(b, 1, any_orthogonal(b.col(0)));
+QORIENT_DETAIL_M0_NOINLINE constexpr void cross_basis_col(mat3<T>& b) noexcept {
+  const vec3<T> u = b.col(0);
+  const T ax = abs(u.x), ay = abs(u.y), az = abs(u.z);
+  const vec3<T> e = (ax <= ay && ax <= az) ? vec3<T>::unit_x() : (ay <= az) ? vec3<T>::unit_y() : vec3<T>::unit_z();
+  set_col(b, 1, cross(u, e));
+}
+template <typename T>
+constexpr void orthogonal_col(mat3<T>& b) noexcept {
+  cross_basis_col(b);
+  normalize_col(b, 1);
 }
 // The first `rank` columns normalised, the others completing a right-handed orthonormal frame (identity: rank 0).
 template <typename T>
@@ -310,13 +312,17 @@ constexpr void cofactors(const mat3<W>& a, mat3<W>& c) noexcept {
 // One scaled Newton step R <- (g R + R^-T / g) / 2 in place; false (R unchanged) when R is singular. *change: the
 // largest |update| of an entry.
 template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr void divide_entries(mat3<W>& m, W det) noexcept {
+  if constexpr (fixed_v<W>) {
+    for (std::size_t i = 0; i < 9; ++i) m.m[i] = m.m[i] / det;
+  } else {
+    m = m * (W(1) / det);
+  }
+}
+template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr void inverse_transpose(const mat3<W>& r, W det, mat3<W>& inv_t) noexcept {
   cofactors(r, inv_t);  // R^-T = cof / det
-  if constexpr (fixed_v<W>) {
-    for (std::size_t i = 0; i < 9; ++i) inv_t.m[i] = inv_t.m[i] / det;
-  } else {
-    inv_t = inv_t * (W(1) / det);
-  }
+  divide_entries(inv_t, det);
 }
 template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr W newton_scale(const mat3<W>& inv_t, const mat3<W>& r) noexcept {
@@ -390,9 +396,13 @@ QORIENT_DETAIL_M0_NOINLINE constexpr void polar_reflect(mat3<W>& r, mat3<W>& s) 
 // det A, or 0 when A is numerically singular (|det| at the rounding level of the column-norm product, Hadamard's
 // bound).
 template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr W column_norm_product(const mat3<W>& a) noexcept {
+  return column_norm(a, 0) * column_norm(a, 1) * column_norm(a, 2);
+}
+template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr W regular_determinant(const mat3<W>& a) noexcept {
   const W det = det_of(a);
-  const W scale = norm(a.col(0)) * norm(a.col(1)) * norm(a.col(2));
+  const W scale = column_norm_product(a);
   return abs(det) > scale * (scalar_traits<W>::epsilon() * W(16)) ? det : W(0);
 }
 template <typename W>
@@ -507,41 +517,75 @@ constexpr polar_decomposition<T> polar_in(const mat3<T>& a, bool newton) noexcep
   return p;
 }
 
-// The rotation of the polar decomposition of m's linear part as a quaternion (into q) and its stretch (into s).
+// interpolate_affine's steps, out of line on ARMv6-M with the intermediate results parked in the result's own
+// storage, so that one decomposition's R and S, or the slerp, are on the stack at a time (the stack promise of
+// docs/firmware.md). park.m[0..3]: the first rotation (w, x, y, z); m[4..9]: the stretch's upper triangle (S is
+// exactly symmetric: every method builds it so); m[10..13]: the second rotation.
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr status polar_parts(const mat4<T>& m, quat<T>& q, mat3<T>& s) noexcept {
-  mat3<T> r{};
-  s = linear(m);
+QORIENT_DETAIL_M0_NOINLINE constexpr void quat_of(const mat3<T>& r, mat4<T>& park, std::size_t at) noexcept {
+  const quat<T> q = from_mat3(r);
+  park.m[at] = q.w;
+  park.m[at + 1] = q.x;
+  park.m[at + 2] = q.y;
+  park.m[at + 3] = q.z;
+}
+constexpr std::size_t upper_row[6] = {0, 0, 0, 1, 1, 2}, upper_col[6] = {0, 1, 2, 1, 2, 2};
+// S1 parked (first), or S(t) = S1 + t (S2 - S1) from S2 in s and S1 parked (second).
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void park_stretch(const mat3<T>& s, bool first, T t, mat4<T>& park) noexcept {
+  const T one = T(1);
+  for (std::size_t k = 0; k < 6; ++k) {
+    const T s2 = s(upper_row[k], upper_col[k]), s1 = park.m[4 + k];
+    park.m[4 + k] = first ? s2 : sp2(s1, one, t, s2 - s1);
+  }
+}
+// The decomposition of m's linear part, its rotation parked at park.m[at], its stretch as park_stretch does.
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr status affine_polar(const mat4<T>& m, bool first, T t, mat4<T>& park) noexcept {
+  mat3<T> r{}, s = linear(m);
   const status c = polar_run(r, s, true).code;
-  q = from_mat3(r);
+  quat_of(r, park, first ? 0 : 10);
+  park_stretch(s, first, t, park);
   return c;
 }
-
+// The slerped rotation q(t) into park.m[0..3].
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr void slerp_into(quat<T>& q1, const quat<T>& q2, T t) noexcept {
-  q1 = slerp(q1, q2, t);
+QORIENT_DETAIL_M0_NOINLINE constexpr void slerp_parked(T t, mat4<T>& park) noexcept {
+  quat<T> q[2] = {{park.m[0], park.m[1], park.m[2], park.m[3]}, {park.m[10], park.m[11], park.m[12], park.m[13]}};
+  slerp_in_place(q, t, true);
+  park.m[0] = q[0].w;
+  park.m[1] = q[0].x;
+  park.m[2] = q[0].y;
+  park.m[3] = q[0].z;
 }
-
-// The rotations of m1 and m2 (into q1, q2) and their lerped stretch S(t) (into s); the first non-ok status.
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr status affine_parts(const mat4<T>& m1, const mat4<T>& m2, T t, quat<T>& q1,
-                                                         quat<T>& q2, mat3<T>& s) noexcept {
-  mat3<T> s2{};
-  const status c1 = polar_parts(m1, q1, s);
-  const status c2 = polar_parts(m2, q2, s2);
-  const T one = T(1);
-  for (std::size_t i = 0; i < 9; ++i) s.m[i] = sp2(s.m[i], one, t, s2.m[i] - s.m[i]);
-  return c1 != status::ok ? c1 : c2;
+QORIENT_DETAIL_M0_NOINLINE constexpr void rotation_parked(const mat4<T>& park, mat3<T>& r) noexcept {
+  r = to_mat3(quat<T>{park.m[0], park.m[1], park.m[2], park.m[3]});
 }
-
-// M(t) = [R(t) S(t), t(t)] from the slerped rotation q, the lerped stretch s and the lerped translations, into out.
+// Column c of R(t) S(t) into column c of out (the sums of mat3's product).
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr void affine_blend(const quat<T>& q, const mat3<T>& s, const mat4<T>& m1,
-                                                       const mat4<T>& m2, T t, mat4<T>& out) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void blend_col(const mat3<T>& r, const mat3<T>& s, std::size_t c,
+                                                    mat4<T>& out) noexcept {
+  const vec3<T> v = r * s.col(c);
+  out.m[4 * c] = v.x;
+  out.m[4 * c + 1] = v.y;
+  out.m[4 * c + 2] = v.z;
+  out.m[4 * c + 3] = T(0);
+}
+// M(t) = [R(t) S(t), t(t)] from the parked q(t) and S(t) and the lerped translations, into out.
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void affine_blend(const mat4<T>& m1, const mat4<T>& m2, T t,
+                                                       mat4<T>& out) noexcept {
+  mat3<T> r{}, s{};
+  rotation_parked(out, r);
+  for (std::size_t k = 0; k < 6; ++k) s(upper_row[k], upper_col[k]) = s(upper_col[k], upper_row[k]) = out.m[4 + k];
+  for (std::size_t c = 0; c < 3; ++c) blend_col(r, s, c, out);
   const T one = T(1);
   const vec3<T> a = translation_of(m1), d = translation_of(m2) - a;
-  const vec3<T> tr{sp2(a.x, one, t, d.x), sp2(a.y, one, t, d.y), sp2(a.z, one, t, d.z)};
-  out = mat4<T>::affine(to_mat3(q) * s, tr);
+  out.m[12] = sp2(a.x, one, t, d.x);
+  out.m[13] = sp2(a.y, one, t, d.y);
+  out.m[14] = sp2(a.z, one, t, d.z);
+  out.m[15] = T(1);
 }
 
 }  // namespace detail
@@ -567,11 +611,11 @@ template <typename T>
 constexpr result<mat4<T>> interpolate_affine(const mat4<T>& m1, const mat4<T>& m2,
                                              typename scalar_traits<T>::type t) noexcept {
   result<mat4<T>> out{};
-  quat<T> q1{}, q2{};
-  mat3<T> s{};
-  out.code = detail::affine_parts(m1, m2, t, q1, q2, s);
-  detail::slerp_into(q1, q2, t);
-  detail::affine_blend(q1, s, m1, m2, t, out.value);
+  const status c1 = detail::affine_polar(m1, true, t, out.value);
+  const status c2 = detail::affine_polar(m2, false, t, out.value);
+  detail::slerp_parked(t, out.value);
+  detail::affine_blend(m1, m2, t, out.value);
+  out.code = c1 != status::ok ? c1 : c2;
   return out;
 }
 

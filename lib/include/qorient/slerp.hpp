@@ -132,49 +132,54 @@ QORIENT_DETAIL_M0_NOINLINE constexpr arc_halves<T> arc_halves_of(const quat<T>& 
   s.ng = arc_norm(s.g);
   return s;
 }
-// The tangent at a towards b, |h|^2 g - |g|^2 h (length |h| |g| for unit a, b).
+// The tangent at a towards b, |h|^2 g - |g|^2 h (length |h| |g| for unit a, b), into s.h.
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr quat<T> arc_direction(const arc_halves<T>& s) noexcept {
-  const quat<T>& h = s.h;
-  const quat<T>& g = s.g;
+QORIENT_DETAIL_M0_NOINLINE constexpr void arc_direction(arc_halves<T>& s) noexcept {
+  const quat<T> h = s.h, g = s.g;
   const T hh = squared_norm(h), gg = squared_norm(g);
-  return {sp2(hh, g.w, -gg, h.w), sp2(hh, g.x, -gg, h.x), sp2(hh, g.y, -gg, h.y), sp2(hh, g.z, -gg, h.z)};
+  s.h = {sp2(hh, g.w, -gg, h.w), sp2(hh, g.x, -gg, h.x), sp2(hh, g.y, -gg, h.y), sp2(hh, g.z, -gg, h.z)};
 }
-// The unit tangent: u normalised; exactly opposite ends (u = 0): (-x, w, -z, y) of a.
+// The unit tangent, from the direction u in s.h into s.h: u normalised; exactly opposite ends (u = 0): (-x, w, -z, y)
+// of a.
 template <typename T>
-constexpr quat<T> arc_tangent(const quat<T>& u, const arc_halves<T>& s, const quat<T>& a) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void arc_tangent(arc_halves<T>& s, const quat<T>& a) noexcept {
   quat<T> e{T(0), T(0), T(0), T(0)};
   if constexpr (fixed_v<T>) {
-    const result<quat<T>> n = normalize(u);  // exact scaling of the raw integers: accurate even for tiny u
+    const result<quat<T>> n = normalize(s.h);  // exact scaling of the raw integers: accurate even for tiny u
     if (n.ok()) e = n.value;
   } else {
     const T den = s.nh * s.ng;  // |u| for unit a, b
-    if (den > T(0)) e = u * (T(1) / den);
+    if (den > T(0)) e = s.h * (T(1) / den);
   }
   if (e == quat<T>{T(0), T(0), T(0), T(0)} && s.ng < s.nh) e = {-a.x, a.w, -a.z, a.y};  // any tangent
-  return e;
+  s.h = e;
 }
 
-// cos a + sin e, each component one exact sum rounded once.
+// cos a + sin e, each component one exact sum rounded once, into a.
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr quat<T> arc_point(const sin_cos<T>& sc, const quat<T>& a,
-                                                       const quat<T>& e) noexcept {
-  return {sp2(sc.cos, a.w, sc.sin, e.w), sp2(sc.cos, a.x, sc.sin, e.x), sp2(sc.cos, a.y, sc.sin, e.y),
-          sp2(sc.cos, a.z, sc.sin, e.z)};
+QORIENT_DETAIL_M0_NOINLINE constexpr void arc_point(const sin_cos<T>& sc, quat<T>& a, const quat<T>& e) noexcept {
+  a = {sp2(sc.cos, a.w, sc.sin, e.w), sp2(sc.cos, a.x, sc.sin, e.x), sp2(sc.cos, a.y, sc.sin, e.y),
+       sp2(sc.cos, a.z, sc.sin, e.z)};
 }
 
-// The arc from unit a towards unit b (not hemisphere-aligned here), at t (a stage: see arc_halves_of).
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr quat<T> slerp_arc(const quat<T>& a, const quat<T>& b, T t) noexcept {
-  const arc_halves<T> s = arc_halves_of(a, b);
-  sin_cos<T> sc{};
+QORIENT_DETAIL_M0_NOINLINE constexpr sin_cos<T> arc_sincos(T nh, T ng, T t) noexcept {
   if constexpr (fixed_v<T>) {
-    sc = arc_sincos_fixed(s.nh, s.ng, t);
+    return arc_sincos_fixed(nh, ng, t);
   } else {
-    sc = sincos(T(2) * t * atan2(s.nh, s.ng));
+    return sincos(T(2) * t * atan2(nh, ng));
   }
-  const quat<T> u = arc_direction(s);
-  return arc_point(sc, a, arc_tangent(u, s, a));
+}
+
+// The arc from unit q[0] towards unit q[1] (not hemisphere-aligned here), at t, into q[0] (a stage: see
+// arc_halves_of; in place, so that no copies of the ends sit in the frames above the norms and the angle).
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void slerp_arc(quat<T> (&q)[2], T t) noexcept {
+  arc_halves<T> s = arc_halves_of(q[0], q[1]);
+  const sin_cos<T> sc = arc_sincos(s.nh, s.ng, t);
+  arc_direction(s);
+  arc_tangent(s, q[0]);
+  arc_point(sc, q[0], s.h);
 }
 
 template <typename T>
@@ -447,15 +452,25 @@ QORIENT_DETAIL_M0_NOINLINE constexpr void slerp_ends(quat<T> (&q)[2], bool short
   align_ends(q, shortest);
 }
 
+// slerp of q[0] towards q[1] into q[0] (in place: interpolate_affine passes its parked rotations).
+template <typename T>
+constexpr void slerp_in_place(quat<T> (&q)[2], T t, bool shortest) noexcept {
+  if constexpr (std::is_same<T, float>::value) {
+    q[0] = slerp_float(q[0], q[1], t, shortest);
+  } else {
+    if (!isfinite(t)) t = T(0);  // defined result for NaN / inf: a
+    slerp_ends(q, shortest);
+    slerp_arc<T>(q, t);
+  }
+}
 template <typename T>
 constexpr quat<T> slerp_impl(const quat<T>& a, const quat<T>& b, T t, bool shortest) noexcept {
   if constexpr (std::is_same<T, float>::value) {
     return slerp_float(a, b, t, shortest);
   } else {
-    if (!isfinite(t)) t = T(0);  // defined result for NaN / inf: a
     quat<T> ends[2] = {a, b};
-    slerp_ends(ends, shortest);
-    return slerp_arc<T>(ends[0], ends[1], t);
+    slerp_in_place(ends, t, shortest);
+    return ends[0];
   }
 }
 

@@ -56,7 +56,7 @@ constexpr bool jacobi_negligible(T app, T aqq, T apq) noexcept {
 
 // (x, y) <- (c x - s y, s x + c y), each an exact two-term sum rounded once.
 template <typename T>
-constexpr void rotate_pair(T& x, T& y, const sin_cos<T>& r) noexcept {
+QORIENT_DETAIL_INLINE constexpr void rotate_pair(T& x, T& y, const sin_cos<T>& r) noexcept {
   const T a = x, b = y;
   x = sp2(r.cos, a, -r.sin, b);
   y = sp2(r.sin, a, r.cos, b);
