@@ -307,6 +307,39 @@ TEST(PolarScale, StretchBeyondTheFormatIsReported) {
   }
 }
 
+// S exactly symmetric from every path (Newton, SVD, the reflection fix, rank-deficient, scaled, computing in float):
+// interpolate_affine parks only S's upper triangle.
+template <typename T, typename F>
+void check_exact_symmetry(F decompose) {
+  rng r(53);
+  for (int i = 0; i < 400; ++i) {
+    mat3<T> a{};
+    if (i % 2 == 0) {
+      a = random_affine_linear<T>(r, nullptr, i % 4 == 0);
+    } else {
+      for (T& v : a.m) v = from_ld<T>(r.uniform(-1.9L, 1.9L));
+    }
+    if (i % 3 == 1)
+      for (std::size_t k = 0; k < 3; ++k) a(k, 2) = -a(k, 2);  // reflection
+    if (i % 5 == 2)
+      for (std::size_t k = 0; k < 3; ++k) a(k, 1) = a(k, 0);  // rank 2
+    for (const bool newton : {true, false}) {
+      const auto p = decompose(a, newton);
+      for (std::size_t j = 0; j < 3; ++j)
+        for (std::size_t k = j + 1; k < 3; ++k) ASSERT_TRUE(p.stretch(j, k) == p.stretch(k, j)) << i << " " << newton;
+    }
+  }
+}
+TEST(PolarSymmetry, StretchIsExactlySymmetric) {
+  check_exact_symmetry<float>([](const qorient::mat3f& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); });
+  check_exact_symmetry<float>(polar_in_float);
+  check_exact_symmetry<double>([](const qorient::mat3d& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); });
+  using qorient::q16_16, qorient::q2_30, qorient::q2_14;
+  check_exact_symmetry<q16_16>([](const mat3<q16_16>& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); });
+  check_exact_symmetry<q2_30>([](const mat3<q2_30>& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); });
+  check_exact_symmetry<q2_14>([](const mat3<q2_14>& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); });
+}
+
 TYPED_TEST(Polar, InterpolateAffineReproducesEndpoints) {
   using T = TypeParam;
   rng r(44);
