@@ -174,30 +174,23 @@ void matrix_rows() {
         }
         a(ii, j) = T(s);
       }
-    const polar_decomposition<T> p = polar(a), ps = polar_svd(a);
-    const mat3<T> rs = p.rotation * p.stretch;
-    ld e_rs = 0, e_r = 0, e_s = 0;
-    for (int k = 0; k < 9; ++k) {
-      e_rs = std::fmax(e_rs, std::fabs(L(rs.m[k]) - L(a.m[k])));
-      e_r = std::fmax(e_r, std::fabs(L(p.rotation.m[k]) - rq.m[k]));
-      e_s = std::fmax(e_s, std::fabs(L(ps.rotation.m[k]) - rq.m[k]));
-    }
-    polar_rs.add(e_rs / unit<T>());
-    polar_r.add(e_r / unit<T>());
-    svd_r.add(e_s / unit<T>());
-    if constexpr (std::is_same<T, float>::value) {
-      const polar_decomposition<T> f = detail::polar_in<T>(a, true), g = detail::polar_in<T>(a, false);
-      const mat3<T> frs = f.rotation * f.stretch;
-      ld f_rs = 0, f_r = 0, f_s = 0;
+    // |R S - A| of the Newton result pn, |R - R_exact| of it and of the SVD result pv, in units, into the three stats.
+    auto record = [&](const polar_decomposition<T>& pn, const polar_decomposition<T>& pv, stat& rs_s, stat& r_s,
+                      stat& svd_s) {
+      const mat3<T> rs = pn.rotation * pn.stretch;
+      ld e_rs = 0, e_r = 0, e_s = 0;
       for (int k = 0; k < 9; ++k) {
-        f_rs = std::fmax(f_rs, std::fabs(L(frs.m[k]) - L(a.m[k])));
-        f_r = std::fmax(f_r, std::fabs(L(f.rotation.m[k]) - rq.m[k]));
-        f_s = std::fmax(f_s, std::fabs(L(g.rotation.m[k]) - rq.m[k]));
+        e_rs = std::fmax(e_rs, std::fabs(L(rs.m[k]) - L(a.m[k])));
+        e_r = std::fmax(e_r, std::fabs(L(pn.rotation.m[k]) - rq.m[k]));
+        e_s = std::fmax(e_s, std::fabs(L(pv.rotation.m[k]) - rq.m[k]));
       }
-      fw_rs.add(f_rs / unit<T>());
-      fw_r.add(f_r / unit<T>());
-      fw_svd_r.add(f_s / unit<T>());
-    }
+      rs_s.add(e_rs / unit<T>());
+      r_s.add(e_r / unit<T>());
+      svd_s.add(e_s / unit<T>());
+    };
+    record(polar(a), polar_svd(a), polar_rs, polar_r, svd_r);
+    if constexpr (std::is_same<T, float>::value)
+      record(detail::polar_in<T>(a, true), detail::polar_in<T>(a, false), fw_rs, fw_r, fw_svd_r);
     // look_at.
     const ld e[3] = {r.uni(-10, 10), r.uni(-10, 10), r.uni(-10, 10)}, c[3] = {r.uni(-10, 10), r.uni(-10, 10),
                                                                               r.uni(-10, 10)};
