@@ -158,6 +158,7 @@ void matrix_rows() {
   gen r;
   stat polar_rs, polar_r, svd_r, lookat, persp, roundtrip, inv, invtrs;
   stat fw_rs, fw_r, fw_svd_r;  // float computing in float (detail::decomp_work_t<float> on Cortex-M0+/M4F)
+  stat refl_rs, fw_refl_rs;    // the reflection A J, J = diag(1, -1, 1): Newton's reflection case
   for (int i = 0; i < 5000; ++i) {
     // Polar: A = R K, K SPD with eigenvalues in [0.5, 2].
     const qld q = r.quat_(), qk = r.quat_();
@@ -191,6 +192,17 @@ void matrix_rows() {
     record(polar(a), polar_svd(a), polar_rs, polar_r, svd_r);
     if constexpr (std::is_same<T, float>::value)
       record(detail::polar_in<T>(a, true), detail::polar_in<T>(a, false), fw_rs, fw_r, fw_svd_r);
+    // |R S - A J| of the reflection case (status not_rotation, S with one negative eigenvalue).
+    mat3<T> aj = a;
+    for (std::size_t k = 0; k < 3; ++k) aj(k, 1) = -aj(k, 1);
+    auto record_reflection = [&](const polar_decomposition<T>& p, stat& st) {
+      const mat3<T> rs = p.rotation * p.stretch;
+      ld e = 0;
+      for (int k = 0; k < 9; ++k) e = std::fmax(e, std::fabs(L(rs.m[k]) - L(aj.m[k])));
+      st.add(e / unit<T>());
+    };
+    record_reflection(polar(aj), refl_rs);
+    if constexpr (std::is_same<T, float>::value) record_reflection(detail::polar_in<T>(aj, true), fw_refl_rs);
     // look_at.
     const ld e[3] = {r.uni(-10, 10), r.uni(-10, 10), r.uni(-10, 10)}, c[3] = {r.uni(-10, 10), r.uni(-10, 10),
                                                                               r.uni(-10, 10)};
@@ -242,6 +254,9 @@ void matrix_rows() {
               polar_r.sum / polar_r.n, u, polar_r.n);
   std::printf("| polar_svd: \\|R - R_exact\\| | %s | same | %.3Lg | %.3Lg | %s | %zu |\n", name<T>(), svd_r.max,
               svd_r.sum / svd_r.n, u, svd_r.n);
+  std::printf("| polar (Newton), reflection: \\|R S - A J\\| | %s | the same A, J = diag(1, -1, 1) | %.3Lg | %.3Lg | %s "
+              "| %zu |\n",
+              name<T>(), refl_rs.max, refl_rs.sum / refl_rs.n, u, refl_rs.n);
   if (fw_rs.n != 0) {
     const char* w = "float, computing in float (Cortex-M0+, M4F)";
     std::printf("| polar (Newton): \\|R S - A\\| | %s | same | %.3Lg | %.3Lg | %s | %zu |\n", w, fw_rs.max,
@@ -250,6 +265,8 @@ void matrix_rows() {
                 fw_r.sum / fw_r.n, u, fw_r.n);
     std::printf("| polar_svd: \\|R - R_exact\\| | %s | same | %.3Lg | %.3Lg | %s | %zu |\n", w, fw_svd_r.max,
                 fw_svd_r.sum / fw_svd_r.n, u, fw_svd_r.n);
+    std::printf("| polar (Newton), reflection: \\|R S - A J\\| | %s | same | %.3Lg | %.3Lg | %s | %zu |\n", w,
+                fw_refl_rs.max, fw_refl_rs.sum / fw_refl_rs.n, u, fw_refl_rs.n);
   }
   std::printf("| look_at (translation column / 10) | %s | eye, center in [-10, 10]^3, up y | %.3Lg | %.3Lg | %s "
               "| %zu |\n",

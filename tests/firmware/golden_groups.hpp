@@ -9,6 +9,6 @@ constexpr std::uint64_t euler_q2_30 = 0x368678a7a98c574cull;
 constexpr std::uint64_t euler_q2_14 = 0xc9cb87bbcb776741ull;
 constexpr std::uint64_t euler_q16_16 = 0x1f6214c180c2575bull;
 constexpr std::uint64_t matrix_q16_16 = 0x81eec0ae0fca4e1aull;
-constexpr std::uint64_t paths_q2_30 = 0x360275fc13dc42b3ull;
-constexpr std::uint64_t paths_q16_16 = 0xb222f386477439d1ull;
+constexpr std::uint64_t paths_q2_30 = 0xdb08339682f584ecull;
+constexpr std::uint64_t paths_q16_16 = 0x6d663af12b7642dcull;
 }

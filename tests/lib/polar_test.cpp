@@ -330,6 +330,41 @@ void check_exact_symmetry(F decompose) {
     }
   }
 }
+// Float's Jacobi rotation from square roots (detail::jacobi_root_rotation, the decompositions computing in float):
+// unit (c, s), zeroing the 2x2 block's off-diagonal entry to rounding, the angle of the atan2 route (in double), at
+// scales from 2^-120 to 2^120 (its power-of-two scaling), at app == aqq (z = pi/4); and subnormal blocks, where
+// d = (aqq - app) / 2 itself rounds: a unit rotation all the same.
+TEST(PolarJacobi, FloatRootRotationZeroesTheBlockAtEveryScale) {
+  rng r(47);
+  auto entry = [&](int e) { return float(std::ldexp(double(r.uniform(0.5, 2)) * (r.uniform(-1, 1) < 0 ? -1 : 1), e)); };
+  double worst_unit = 0, worst_off = 0, worst_angle = 0;
+  for (const int e : {-120, -100, -60, -20, 0, 20, 60, 100, 120}) {
+    for (int i = 0; i < 2000; ++i) {
+      const float fp = entry(e), fo = entry(e), fq = i % 10 == 0 ? fp : entry(e);
+      if (qorient::detail::jacobi_negligible(fp, fq, fo)) continue;
+      const qorient::sin_cos<float> g = qorient::detail::jacobi_angle(fp, fq, fo);
+      const double c = g.cos, s = g.sin, p = fp, q = fq, o = fo;
+      const double m = std::fmax(std::fabs(p), std::fmax(std::fabs(q), std::fabs(o)));
+      worst_unit = std::fmax(worst_unit, std::fabs(c * c + s * s - 1) / double(unit<float>()));
+      // a'_pq = c s (app - aqq) + (c^2 - s^2) apq, relative to the block's largest entry
+      worst_off = std::fmax(worst_off, std::fabs(c * s * (p - q) + (c * c - s * s) * o) / m / double(unit<float>()));
+      const double d = 0.5 * (q - p), z = 0.5 * (d < 0 ? std::atan2(-o, -d) : std::atan2(o, d));
+      worst_angle = std::fmax(worst_angle, std::fabs(std::atan2(s, c) - z) / double(unit<float>()));
+    }
+  }
+  std::printf("[ worst ] float Jacobi rotation: |c^2 + s^2 - 1| %.3g ULP, off-diagonal %.3g ULP of the largest entry, "
+              "angle %.3g ULP(1)\n",
+              worst_unit, worst_off, worst_angle);
+  EXPECT_LE(worst_unit, 2.0);
+  EXPECT_LE(worst_off, 2.0);
+  EXPECT_LE(worst_angle, 2.0);
+  for (int i = 0; i < 2000; ++i) {
+    const float fp = entry(-140), fo = entry(-140), fq = entry(-140);
+    if (qorient::detail::jacobi_negligible(fp, fq, fo)) continue;
+    const qorient::sin_cos<float> g = qorient::detail::jacobi_angle(fp, fq, fo);
+    ASSERT_LE(std::fabs(double(g.cos) * g.cos + double(g.sin) * g.sin - 1), 2 * double(unit<float>()));
+  }
+}
 TEST(PolarSymmetry, StretchIsExactlySymmetric) {
   check_exact_symmetry<float>([](const qorient::mat3f& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); });
   check_exact_symmetry<float>(polar_in_float);

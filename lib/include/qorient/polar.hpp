@@ -17,8 +17,9 @@
 // the format: not_finite). Fixed (q16_16) computes in T with exact sums of products: columns of A must satisfy
 // |column|^2 < 32768. Measured worst error (qorient_accuracy_interp; A = R K, K SPD with eigenvalues in [0.5, 2]):
 // |R S - A| float 2 ULP(1) (computing in float 4), double 4 ULP(1), q16_16 6 LSB; |R - R_exact| Newton float 0.48
-// ULP (1.34), double 1.35 ULP, q16_16 2.4 LSB; SVD 0.48 ULP (2.31), 2.4 ULP, 4.9 LSB. Newton converges in <= 6
-// steps on these inputs.
+// ULP (1.34), double 1.35 ULP, q16_16 2.4 LSB; SVD 0.48 ULP (2.3), 2.4 ULP, 4.9 LSB. Newton converges in <= 6
+// steps on these inputs. Reflections A J (J = diag(1, -1, 1)): |R S - A J| float 2 ULP(1) (computing in float 15),
+// double 14 ULP(1), q16_16 21 LSB.
 #ifndef QORIENT_POLAR_HPP
 #define QORIENT_POLAR_HPP
 
@@ -67,14 +68,6 @@ constexpr T frobenius2(const mat3<T>& a) noexcept {
   return squared_norm(a.col(0)) + squared_norm(a.col(1)) + squared_norm(a.col(2));
 }
 
-// (S + S^T) / 2 into r (not s).
-template <typename T>
-constexpr void symmetric_part_into(const mat3<T>& s, mat3<T>& r) noexcept {
-  const T half = scalar_traits<T>::from(0.5);
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = 0; j < 3; ++j) r(i, j) = sp2(s(i, j), half, s(j, i), half);
-}
-
 // The stages of the decompositions: out of line on ARMv6-M (Cortex-M0/M0+), so that the 64-bit temporaries of each
 // step do not pile up in one stack frame there, and results are written in place rather than returned through
 // copies (the stack promise of docs/firmware.md); the compiler's choice elsewhere. The same operations either way.
@@ -120,10 +113,11 @@ constexpr void swap_cols(mat3<T>& m, std::size_t i, std::size_t j) noexcept {
 // columns of V; false when the pair is already orthogonal to rounding. Its steps: the Gram entries, the rotation.
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr void svd_gram(const mat3<T>& b, unsigned p, unsigned q, T (&g)[3]) noexcept {
-  const vec3<T> bp = b.col(p), bq = b.col(q);
-  g[0] = squared_norm(bp);
-  g[1] = squared_norm(bq);
-  g[2] = dot(bp, bq);
+  const T* x = b.m + 3 * p;
+  const T* y = b.m + 3 * q;
+  g[0] = sp3(x[0], x[0], x[1], x[1], x[2], x[2]);  // squared_norm and dot of the columns, on the entries in place
+  g[1] = sp3(y[0], y[0], y[1], y[1], y[2], y[2]);
+  g[2] = sp3(x[0], y[0], x[1], y[1], x[2], y[2]);
 }
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr void svd_apply(mat3<T>& m, unsigned p, unsigned q, const sin_cos<T>& r) noexcept {
@@ -234,49 +228,69 @@ constexpr svd_info svd(mat3<T>& u, mat3<T>& v, T (&d)[3]) noexcept {
   return {svd_finish(u, v, d), sweeps};
 }
 
-// Column c of a b into column c of out (the same sums as a * b).
+// Products in place, each entry the same sums as mat3's a * b (or transpose(a) * b): column c of b := a b_c (a^T
+// b_c when transposed), row i of r := r_i h (r_i h^T when transposed); no temporary matrix.
 template <typename W>
-QORIENT_DETAIL_M0_NOINLINE constexpr void mul_col(const mat3<W>& a, const mat3<W>& b, std::size_t c,
-                                                  mat3<W>& out) noexcept {
-  set_col(out, c, a * b.col(c));
-}
-// r = r h and s = sym(a s), in place.
-template <typename W>
-QORIENT_DETAIL_M0_NOINLINE constexpr void right_mul(mat3<W>& r, const mat3<W>& h) noexcept {
-  mat3<W> t{};
-  for (std::size_t c = 0; c < 3; ++c) mul_col(r, h, c, t);
-  r = t;
+QORIENT_DETAIL_M0_NOINLINE constexpr void mul_col_in_place(const mat3<W>& a, mat3<W>& b, std::size_t c,
+                                                           bool transposed) noexcept {
+  const vec3<W> v = b.col(c);
+  for (std::size_t i = 0; i < 3; ++i)
+    b.m[3 * c + i] = transposed ? sp3(a.m[3 * i], v.x, a.m[3 * i + 1], v.y, a.m[3 * i + 2], v.z)
+                                : sp3(a.m[i], v.x, a.m[3 + i], v.y, a.m[6 + i], v.z);
 }
 template <typename W>
-QORIENT_DETAIL_M0_NOINLINE constexpr void sym_product(const mat3<W>& a, mat3<W>& s) noexcept {
-  mat3<W> t{};
-  for (std::size_t c = 0; c < 3; ++c) mul_col(a, s, c, t);
-  symmetric_part_into(t, s);
+QORIENT_DETAIL_M0_NOINLINE constexpr void mul_row_in_place(mat3<W>& r, const mat3<W>& h, std::size_t i,
+                                                           bool transposed) noexcept {
+  const W a0 = r(i, 0), a1 = r(i, 1), a2 = r(i, 2);
+  for (std::size_t c = 0; c < 3; ++c)
+    r(i, c) = transposed ? sp3(a0, h(c, 0), a1, h(c, 1), a2, h(c, 2)) : sp3(a0, h(0, c), a1, h(1, c), a2, h(2, c));
+}
+// r = r h (r h^T when transposed), in place.
+template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr void right_mul(mat3<W>& r, const mat3<W>& h, bool transposed = false) noexcept {
+  for (std::size_t i = 0; i < 3; ++i) mul_row_in_place(r, h, i, transposed);
+}
+// s = sym(a s) (sym(a^T s) when transposed), in place: sym(m)_ij = m_ij / 2 + m_ji / 2, one exact sum.
+template <typename W>
+QORIENT_DETAIL_M0_NOINLINE constexpr void sym_product(const mat3<W>& a, mat3<W>& s, bool transposed = false) noexcept {
+  for (std::size_t c = 0; c < 3; ++c) mul_col_in_place(a, s, c, transposed);
+  const W half = scalar_traits<W>::from(0.5);
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = i; j < 3; ++j) s(i, j) = s(j, i) = sp2(s(i, j), half, s(j, i), half);
 }
 
-// V diag(d) V^T into v.
+// V diag(d) V^T into s, a matrix other than v (vdvt_in_place: into v itself).
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr T vdvt_entry(const mat3<T>& v, const T (&d)[3], std::size_t i,
                                                   std::size_t j) noexcept {
   return sum_products(v(i, 0) * d[0], v(j, 0), v(i, 1) * d[1], v(j, 1), v(i, 2) * d[2], v(j, 2));
 }
 template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void vdvt_into(const mat3<T>& v, const T (&d)[3], mat3<T>& s) noexcept {
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = i; j < 3; ++j) s(i, j) = s(j, i) = vdvt_entry(v, d, i, j);
+}
+template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr void vdvt_in_place(mat3<T>& v, const T (&d)[3]) noexcept {
   mat3<T> r{};
-  for (std::size_t i = 0; i < 3; ++i)
-    for (std::size_t j = i; j < 3; ++j) r(i, j) = r(j, i) = vdvt_entry(v, d, i, j);
+  vdvt_into(v, d, r);
   v = r;
 }
 
+// The status and the steps in one word, so that it returns in r0 (AAPCS) without a result slot in the callers'
+// frames on M0+ (a struct of two members took 8 bytes of each frame there).
 struct polar_info {
-  status code;
-  int iterations;
+  std::uint32_t bits;
+  constexpr polar_info(status c, int steps) noexcept
+      : bits(static_cast<std::uint32_t>(c) | static_cast<std::uint32_t>(steps) << 8) {}
+  constexpr status code() const noexcept { return static_cast<status>(bits & 0xffu); }
+  constexpr int iterations() const noexcept { return static_cast<int>(bits >> 8); }
 };
 
 // R = U V^T, S = V D V^T from U (in r) and V (in s).
 template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr void polar_from_uv(mat3<W>& r, mat3<W>& s, const W (&d)[3]) noexcept {
-  right_mul(r, transpose(s));
+  right_mul(r, s, true);
   vdvt_in_place(s, d);
 }
 
@@ -354,40 +368,38 @@ QORIENT_DETAIL_M0_NOINLINE constexpr bool newton_step(mat3<W>& r, bool scaled, W
 // S = sym(R^T A) in place (A in s).
 template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr void polar_stretch(const mat3<W>& r, mat3<W>& s) noexcept {
-  sym_product(transpose(r), s);
+  sym_product(r, s, true);
 }
 
 // det A < 0: R is orthogonal with det -1. R = R H, S' = H S with H = I - 2 v v^T, v the eigenvector of S's smallest
-// eigenvalue: the nearest proper rotation, A = R S' still. (The SVD method instead loses R's orthogonality with
-// A's smallest singular value in fixed point: measured 10x worse for q16_16.)
-template <typename W>
-QORIENT_DETAIL_M0_NOINLINE constexpr vec3<W> smallest_eigenvector(const mat3<W>& s) noexcept {
-  W m[3][3] = {};
-  for (unsigned i = 0; i < 3; ++i)
-    for (unsigned j = 0; j < 3; ++j) m[i][j] = s(i, j);
-  W vv[3][3] = {};
-  jacobi_eigen<W, 3>(m, vv);
-  unsigned lo = 0;
-  for (unsigned i = 1; i < 3; ++i)
-    if (m[i][i] < m[lo][lo]) lo = i;
-  return {vv[0][lo], vv[1][lo], vv[2][lo]};
-}
+// eigenvalue: the nearest proper rotation, A = R S' still. S is diagonalised in its own storage (S = V D V^T,
+// Jacobi), and since H V is V with v's column negated, S' = V D' V^T, D' = D with that eigenvalue negated: built
+// from V and D, exactly symmetric, with no copy of S beside V (the stack on M0+). (The SVD method instead loses R's
+// orthogonality with A's smallest singular value in fixed point: measured 10x worse for q16_16.)
 template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr void householder_of(const vec3<W>& v, mat3<W>& h) noexcept {
   h = mat3<W>::identity();
   for (std::size_t i = 0; i < 3; ++i)
     for (std::size_t j = 0; j < 3; ++j) h(i, j) = h(i, j) - W(2) * v[i] * v[j];
 }
+// R H for v = column lo of V.
 template <typename W>
-QORIENT_DETAIL_M0_NOINLINE constexpr void householder_apply(mat3<W>& r, mat3<W>& s, const vec3<W>& v) noexcept {
+QORIENT_DETAIL_M0_NOINLINE constexpr void reflect_rotation(mat3<W>& r, const mat3<W>& v, unsigned lo) noexcept {
   mat3<W> h{};
-  householder_of(v, h);
+  householder_of(v.col(lo), h);
   right_mul(r, h);
-  sym_product(h, s);
 }
 template <typename W>
 QORIENT_DETAIL_M0_NOINLINE constexpr void polar_reflect(mat3<W>& r, mat3<W>& s) noexcept {
-  householder_apply(r, s, smallest_eigenvector(s));
+  mat3<W> v{};
+  jacobi_eigen<W, 3>(s, v);
+  W d[3] = {s(0, 0), s(1, 1), s(2, 2)};
+  unsigned lo = 0;
+  for (unsigned i = 1; i < 3; ++i)
+    if (d[i] < d[lo]) lo = i;
+  d[lo] = -d[lo];
+  reflect_rotation(r, v, lo);
+  vdvt_into(v, d, s);
 }
 
 // Higham's scaled Newton iteration in place (A in s on entry; R in r, S in s on return); iterations 0 (r
@@ -472,8 +484,8 @@ template <typename W>
 QORIENT_DETAIL_INLINE constexpr polar_info polar_methods(mat3<W>& r, mat3<W>& s, bool newton) noexcept {
   polar_info i{status::ok, 0};
   if (newton) i = polar_newton(r, s);
-  if (i.iterations == 0) i = polar_from_svd(r, s);
-  else if (i.code == status::not_rotation) polar_reflect(r, s);
+  if (i.iterations() == 0) i = polar_from_svd(r, s);
+  else if (i.code() == status::not_rotation) polar_reflect(r, s);
   return i;
 }
 
@@ -487,7 +499,7 @@ QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_not_finite(mat3<T>& r, mat
 // Either method in place, in W (A in s on entry; R in r, S in s on return): decomp_work_t<T>, float in double
 // where double is hardware. S beyond T's range (|A| near the largest finite T): status not_finite, R = S = I.
 template <typename T, typename W = decomp_work_t<T>>
-QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_run(mat3<T>& r, mat3<T>& s, bool newton) noexcept {
+QORIENT_DETAIL_INLINE constexpr polar_info polar_run_inline(mat3<T>& r, mat3<T>& s, bool newton) noexcept {
   if (!finite_mat(s)) return polar_not_finite(r, s);
   if constexpr (fixed_v<T>) {
     return polar_methods(r, s, newton);
@@ -506,14 +518,20 @@ QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_run(mat3<T>& r, mat3<T>& s
     return i;
   }
 }
+// (out of line on ARMv6-M for polar and polar_svd; interpolate_affine's steps take the body itself, one frame fewer
+// under the decompositions)
+template <typename T, typename W = decomp_work_t<T>>
+QORIENT_DETAIL_M0_NOINLINE constexpr polar_info polar_run(mat3<T>& r, mat3<T>& s, bool newton) noexcept {
+  return polar_run_inline<T, W>(r, s, newton);
+}
 
 // polar (newton) or polar_svd computing in W (decomp_work_t<T> for the public functions).
 template <typename W, typename T>
 constexpr polar_decomposition<T> polar_in(const mat3<T>& a, bool newton) noexcept {
   polar_decomposition<T> p{{}, a, status::ok, 0};
   const polar_info i = polar_run<T, W>(p.rotation, p.stretch, newton);
-  p.code = i.code;
-  p.iterations = i.iterations;
+  p.code = i.code();
+  p.iterations = i.iterations();
   return p;
 }
 
@@ -543,7 +561,7 @@ QORIENT_DETAIL_M0_NOINLINE constexpr void park_stretch(const mat3<T>& s, bool fi
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr status affine_polar(const mat4<T>& m, bool first, T t, mat4<T>& park) noexcept {
   mat3<T> r{}, s = linear(m);
-  const status c = polar_run(r, s, true).code;
+  const status c = polar_run_inline(r, s, true).code();
   quat_of(r, park, first ? 0 : 10);
   park_stretch(s, first, t, park);
   return c;
@@ -559,8 +577,14 @@ QORIENT_DETAIL_M0_NOINLINE constexpr void slerp_parked(T t, mat4<T>& park) noexc
   park.m[3] = q[0].z;
 }
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr void rotation_parked(const mat4<T>& park, mat3<T>& r) noexcept {
-  r = to_mat3(quat<T>{park.m[0], park.m[1], park.m[2], park.m[3]});
+QORIENT_DETAIL_M0_NOINLINE constexpr mat3<T> rotation_parked(const mat4<T>& park) noexcept {
+  return to_mat3(quat<T>{park.m[0], park.m[1], park.m[2], park.m[3]});
+}
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr mat3<T> stretch_parked(const mat4<T>& park) noexcept {
+  mat3<T> s{};
+  for (std::size_t k = 0; k < 6; ++k) s(upper_row[k], upper_col[k]) = s(upper_col[k], upper_row[k]) = park.m[4 + k];
+  return s;
 }
 // Column c of R(t) S(t) into column c of out (the sums of mat3's product).
 template <typename T>
@@ -572,20 +596,24 @@ QORIENT_DETAIL_M0_NOINLINE constexpr void blend_col(const mat3<T>& r, const mat3
   out.m[4 * c + 2] = v.z;
   out.m[4 * c + 3] = T(0);
 }
-// M(t) = [R(t) S(t), t(t)] from the parked q(t) and S(t) and the lerped translations, into out.
+// The lerped translation t(t) into out's last column.
 template <typename T>
-QORIENT_DETAIL_M0_NOINLINE constexpr void affine_blend(const mat4<T>& m1, const mat4<T>& m2, T t,
-                                                       mat4<T>& out) noexcept {
-  mat3<T> r{}, s{};
-  rotation_parked(out, r);
-  for (std::size_t k = 0; k < 6; ++k) s(upper_row[k], upper_col[k]) = s(upper_col[k], upper_row[k]) = out.m[4 + k];
-  for (std::size_t c = 0; c < 3; ++c) blend_col(r, s, c, out);
+QORIENT_DETAIL_M0_NOINLINE constexpr void blend_translation(const mat4<T>& m1, const mat4<T>& m2, T t,
+                                                            mat4<T>& out) noexcept {
   const T one = T(1);
   const vec3<T> a = translation_of(m1), d = translation_of(m2) - a;
   out.m[12] = sp2(a.x, one, t, d.x);
   out.m[13] = sp2(a.y, one, t, d.y);
   out.m[14] = sp2(a.z, one, t, d.z);
   out.m[15] = T(1);
+}
+// M(t) = [R(t) S(t), t(t)] from the parked q(t) and S(t) and the lerped translations, into out.
+template <typename T>
+QORIENT_DETAIL_M0_NOINLINE constexpr void affine_blend(const mat4<T>& m1, const mat4<T>& m2, T t,
+                                                       mat4<T>& out) noexcept {
+  const mat3<T> r = rotation_parked(out), s = stretch_parked(out);  // (built in place: no copies)
+  for (std::size_t c = 0; c < 3; ++c) blend_col(r, s, c, out);
+  blend_translation(m1, m2, t, out);
 }
 
 }  // namespace detail

@@ -217,9 +217,19 @@ constexpr double asin_sqrt(double m) noexcept {
   return sqrt(m) * (lo + m2 * m2 * m * hi);
 }
 
-// sin and cos of |x| >= 2^40 (t beyond ~1e12) by the library's full-range reduction, kept out of line so that the
-// common path stays short.
-[[gnu::noinline]] constexpr sin_cos<double> sincos_far(double x) noexcept { return sincos(x); }
+// A huge slerp angle |x| >= 2^40 (t beyond ~1e12): the general kernel stores x and declines, sincos_far turns it
+// into its sine and cosine by the library's full-range reduction (out of line so that the common path stays short,
+// and in place: no sin_cos in the caller's frame), and the kernel runs again with them.
+struct far_angle {
+  double a = 0.0;    // the angle, then its sine
+  double cos = 2.0;  // 2 until the sine and cosine are ready (16 bytes: no flag, a smaller frame on M0+)
+  constexpr bool ready() const noexcept { return !(cos > 1.0); }
+};
+[[gnu::noinline]] constexpr void sincos_far(far_angle& f) noexcept {
+  const sin_cos<double> sc = sincos(f.a);
+  f.a = sc.sin;
+  f.cos = sc.cos;
+}
 
 // v rounded towards zero and whether that is odd, for |v| < 2^52: (double)(long long)v from v's bits, without
 // libgcc's conversions (__aeabi_d2lz alone needs 104 bytes of stack on Cortex-M0+).
@@ -244,10 +254,10 @@ constexpr bool unit_scale(double n2, double* r) noexcept {
 }
 }  // namespace slerpf
 
-// The general kernel into out; false (out untouched) when the angle needs the full-range reduction and far_sc,
-// its sine and cosine, is null: then the angle is stored in far_angle (see slerp_float).
+// The general kernel into out; false (out untouched) when the angle needs the full-range reduction and far is
+// not ready: then the angle is stored in far (see slerp_float_into).
 constexpr bool slerp_float_general(const quat<float>& qa, const quat<float>& qb, float t, bool shortest,
-                                   const sin_cos<double>* far_sc, double& far_angle, quat<float>& out) noexcept {
+                                   slerpf::far_angle& far, quat<float>& out) noexcept {
   using namespace slerpf;
   double a[4] = {qa.w, qa.x, qa.y, qa.z}, b[4] = {qb.w, qb.x, qb.y, qb.z};
   const double na = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] + a[3] * a[3];
@@ -300,11 +310,11 @@ constexpr bool slerp_float_general(const quat<float>& qa, const quat<float>& qb,
                                     1.0 / 479001600 + z * (-1.0 / 87178291200.0)))))));
   if (flip) sin_a = -sin_a, cos_a = -cos_a;
   if (huge) {
-    if (far_sc == nullptr) {
-      far_angle = al;
+    if (!far.ready()) {
+      far.a = al;
       return false;
     }
-    sin_a = far_sc->sin, cos_a = far_sc->cos;
+    sin_a = far.a, cos_a = far.cos;
   }
   double ka = cos_a, kb = sin_a * inv_sin_th;
   if (sin_th > 0.0) {
@@ -427,16 +437,20 @@ constexpr bool slerp_float_short(const quat<float>& qa, const quat<float>& qb, f
   return true;
 }
 
+// The float slerp into out, which may be qa or qb (each kernel reads its inputs before it writes out, and leaves
+// out untouched when it declines). A huge angle: the kernel again with its sine and cosine (the same operations,
+// so the same result), so that the reduction's frames do not sit under the kernel's (Cortex-M0+ stack).
+constexpr void slerp_float_into(const quat<float>& qa, const quat<float>& qb, float t, bool shortest,
+                                quat<float>& out) noexcept {
+  if (shortest && t >= 0.0f && t <= 1.0f && slerp_float_short(qa, qb, t, &out)) return;
+  slerpf::far_angle far{};
+  if (slerp_float_general(qa, qb, t, shortest, far, out)) return;
+  slerpf::sincos_far(far);
+  slerp_float_general(qa, qb, t, shortest, far, out);
+}
 constexpr quat<float> slerp_float(const quat<float>& qa, const quat<float>& qb, float t, bool shortest) noexcept {
   quat<float> r{};
-  if (shortest && t >= 0.0f && t <= 1.0f && slerp_float_short(qa, qb, t, &r)) return r;
-  double al = 0.0;
-  if (!slerp_float_general(qa, qb, t, shortest, nullptr, al, r)) {
-    // A huge angle: the kernel again with its sine and cosine (the same operations, so the same result), so that
-    // the reduction's frames do not sit under the kernel's (Cortex-M0+ stack).
-    const sin_cos<double> sc = slerpf::sincos_far(al);
-    slerp_float_general(qa, qb, t, shortest, &sc, al, r);
-  }
+  slerp_float_into(qa, qb, t, shortest, r);
   return r;
 }
 
@@ -456,7 +470,7 @@ QORIENT_DETAIL_M0_NOINLINE constexpr void slerp_ends(quat<T> (&q)[2], bool short
 template <typename T>
 constexpr void slerp_in_place(quat<T> (&q)[2], T t, bool shortest) noexcept {
   if constexpr (std::is_same<T, float>::value) {
-    q[0] = slerp_float(q[0], q[1], t, shortest);
+    slerp_float_into(q[0], q[1], t, shortest, q[0]);
   } else {
     if (!isfinite(t)) t = T(0);  // defined result for NaN / inf: a
     slerp_ends(q, shortest);

@@ -203,9 +203,13 @@ constexpr u128 mul_wide(u128 a, u64 b) noexcept {
   const u128 lo = mul_wide(a.lo, b);
   return u128{lo.hi + a.hi * b, lo.lo};
 }
-constexpr bool less_equal(u128 a, u128 b) noexcept { return a.hi < b.hi || (a.hi == b.hi && a.lo <= b.lo); }
-constexpr u128 pow2_wide(unsigned e) noexcept {
-  return e >= 64 ? u128{u64(1) << (e - 64), 0} : u128{0, u64(1) << e};
+// a <= 2^n for n < 128.
+constexpr bool at_most_pow2(u128 a, unsigned n) noexcept {
+  if (n >= 64) {
+    const u64 h = u64(1) << (n - 64);
+    return a.hi < h || (a.hi == h && a.lo == 0);
+  }
+  return a.hi == 0 && a.lo <= (u64(1) << n);
 }
 
 // round(v / 2^(from - to)) saturated to Storage: v is a Q<from> value.
@@ -391,16 +395,20 @@ constexpr fixed<S, I, F> sqrt(fixed<S, I, F> x) noexcept {
 }
 
 namespace detail {
-// a^2 x <= t, exact. Out of line on ARMv6-M: its 128-bit products would share one stack frame with rsqrt's estimate.
-QORIENT_DETAIL_M0_NOINLINE constexpr bool square_times_le(u64 a, u64 x, const u128& t) noexcept {
-  return less_equal(mul_wide(mul_wide(a, a), x), t);
+// a^2 x <= 2^n, exact. Out of line on ARMv6-M: its 128-bit products would share one stack frame with rsqrt's
+// estimate (and the bound is an exponent, not a 128-bit value in rsqrt's frame).
+QORIENT_DETAIL_M0_NOINLINE constexpr bool square_times_le(u64 a, u64 x, unsigned n) noexcept {
+  u128 p = mul_wide(a, a);  // then p x as mul_wide(u128, u64) forms it, in the same object
+  const u64 hx = p.hi * x;
+  p = mul_wide(p.lo, x);
+  p.hi += hx;
+  return at_most_pow2(p, n);
 }
 // rsqrt's exact fix-up of its estimate r: the r with (2r - 1)^2 x <= 2^(e+2) < (2r + 1)^2 x (within 8 steps either
 // way).
 QORIENT_DETAIL_INLINE constexpr u64 rsqrt_fixup(u64 r, u64 x, unsigned e) noexcept {
-  const u128 target = pow2_wide(e + 2);
-  for (int i = 0; i < 8 && square_times_le(2 * r + 1, x, target); ++i) ++r;
-  for (int i = 0; i < 8 && r > 0 && !square_times_le(2 * r - 1, x, target); ++i) --r;
+  for (int i = 0; i < 8 && square_times_le(2 * r + 1, x, e + 2); ++i) ++r;
+  for (int i = 0; i < 8 && r > 0 && !square_times_le(2 * r - 1, x, e + 2); ++i) --r;
   return r;
 }
 }  // namespace detail
