@@ -121,11 +121,7 @@ QORIENT_DETAIL_M0_NOINLINE constexpr void svd_gram(const mat3<T>& b, unsigned p,
 }
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr void svd_apply(mat3<T>& m, unsigned p, unsigned q, const sin_cos<T>& r) noexcept {
-  for (std::size_t k = 0; k < 3; ++k) {
-    const T a = m.m[3 * p + k], b = m.m[3 * q + k];
-    m.m[3 * p + k] = sp2(r.cos, a, -r.sin, b);
-    m.m[3 * q + k] = sp2(r.sin, a, r.cos, b);
-  }
+  for (std::size_t k = 0; k < 3; ++k) rotate_pair(m.m[3 * p + k], m.m[3 * q + k], r);
 }
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr bool svd_rotate(mat3<T>& b, mat3<T>& v, unsigned p, unsigned q) noexcept {
