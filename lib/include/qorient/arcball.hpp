@@ -16,7 +16,7 @@
 //     product, associated differently: one pure-quaternion product per update).
 // Fixed point: integer-only (no float anywhere on that path, no implementation-defined behaviour: signed shifts
 // go through floor_shift), so results are bit-identical on every target. The unit vectors and the drag rotation
-// are formed in Q30 in 64-bit integers whatever T is (the drag's fixed factor in Q32); the composition rounds once
+// are formed in Q30 in 64-bit integers whatever T is (the drag's fixed factor too); the composition rounds once
 // to T. Inputs: integers of at most 32 bits or fixed values (their raw integers), any value (int32 extremes, far
 // outside the ball) gives a finite unit result.
 // Measured: tests/accuracy/arcball_accuracy.cpp (docs/accuracy.md); cost: tests/bench/arcball_bench.cpp (time
@@ -398,36 +398,42 @@ constexpr quat<T> compose_fixed(const rawq& r, const quat<T>& q) noexcept {
 
 // The shoemake drag factored at its start: q_now = [a.b, a x b] q_down = (0, b) ((0, -a) q_down), and
 // Q = (0, -a) q_down is fixed for the drag, so an update is one product of a pure quaternion (12 multiplications
-// instead of 9 + 16). Q is kept in Q32 for every fixed format (two guard bits over the Q30 ball points), rounded
-// once, so its rounding adds at most 1/4 LSB (Q30) to an update.
-struct pre32 {
-  i64 w, x, y, z;
+// instead of 9 + 16). Q is kept in Q30 for every fixed format, rounded once (at most 1/2 LSB per component, so at
+// most sqrt(3)/2 LSB (Q30) added to an update), in 32-bit words: each product of an update is one 32x32->64
+// multiply-accumulate (SMLAL on ARMv7-M).
+struct pre30 {
+  std::int32_t w, x, y, z;
 };
-// Q = (0, -a) q for |q| <= 3/2 (checked by the caller): a (Q30) times q (QF) is Q(30 + F), rounded to Q32.
+// Q = (0, -a) q for |q| <= 3/2 (checked by the caller): a (Q30) times q (QF) is Q(30 + F), rounded to Q30.
 // Bound: every ball point has |a| <= 1 + 2^-27 (its components are those of the exact unit vector with relative
 // error < 2^-28 plus <= 2 LSB of rounding); each component of a product of quaternions is a signed dot product of
-// one factor with a permutation of the other, so |Q_i| <= |a| |q| < 3/2 (1 + 2^-27) (Cauchy-Schwarz), and every
-// sum is below 2^62.
+// one factor with a permutation of the other, so |Q_i| <= |a| |q| < 3/2 (1 + 2^-27) (Cauchy-Schwarz): every sum is
+// below 2^62 and every rounded component below 2^31.
 template <typename T>
-constexpr pre32 shoemake_pre_fixed(const raw3& a, const quat<T>& q) noexcept {
-  static_assert(T::frac_bits >= 2, "qorient::arcball: at least two fraction bits");
-  constexpr unsigned n = T::frac_bits - 2;
+constexpr pre30 shoemake_pre_fixed(const raw3& a, const quat<T>& q) noexcept {
+  static_assert(T::frac_bits <= 30, "qorient::arcball: at most 30 fraction bits");
+  constexpr unsigned n = T::frac_bits;
   const i64 w = q.w.raw(), x = q.x.raw(), y = q.y.raw(), z = q.z.raw();
-  return {rsh(a.x * x + a.y * y + a.z * z, n), rsh(-(w * a.x + a.y * z - a.z * y), n),
-          rsh(-(w * a.y + a.z * x - a.x * z), n), rsh(-(w * a.z + a.x * y - a.y * x), n)};
+  auto q30 = [](i64 v) constexpr noexcept { return static_cast<std::int32_t>(rsh(v, n)); };
+  return {q30(a.x * x + a.y * y + a.z * z), q30(-(w * a.x + a.y * z - a.z * y)), q30(-(w * a.y + a.z * x - a.x * z)),
+          q30(-(w * a.z + a.x * y - a.y * x))};
 }
 // (0, b) Q rounded once to T. For Q from shoemake_pre_fixed each component is at most |b| |Q| < 3/2 (1 + 2^-26)
-// (the same Cauchy-Schwarz bound): the Q62 sums stay below 0.76 * 2^63, and the result rounds to at most
+// (the same Cauchy-Schwarz bound): the Q60 sums stay below 0.76 * 2^61, and the result rounds to at most
 // 3/2 + 2^-14 < 2 - 2^-F, so no format overflows (scalar_traits requires two integer bits) and no saturation is
-// needed. With q = identity, Q = (0, -4a) exactly and the result is [a.b, a x b] rounded once: rule_fixed's.
+// needed. The ball point's components are below 2^31 (|b| <= 1 + 2^-27). With q = identity, Q = (0, -a) exactly
+// and the result is [a.b, a x b] rounded once: rule_fixed's.
 template <typename T>
-constexpr quat<T> shoemake_apply_fixed(const raw3& b, const pre32& q) noexcept {
+constexpr quat<T> shoemake_apply_fixed(const raw3& b, const pre30& q) noexcept {
   using S = decltype(T().raw());
-  constexpr unsigned n = 62 - T::frac_bits;
-  return {T::from_raw(static_cast<S>(rsh(-(b.x * q.x + b.y * q.y + b.z * q.z), n))),
-          T::from_raw(static_cast<S>(rsh(q.w * b.x + (b.y * q.z - b.z * q.y), n))),
-          T::from_raw(static_cast<S>(rsh(q.w * b.y + (b.z * q.x - b.x * q.z), n))),
-          T::from_raw(static_cast<S>(rsh(q.w * b.z + (b.x * q.y - b.y * q.x), n)))};
+  constexpr unsigned n = 60 - T::frac_bits;
+  const std::int32_t bx = static_cast<std::int32_t>(b.x), by = static_cast<std::int32_t>(b.y),
+                     bz = static_cast<std::int32_t>(b.z);
+  auto m = [](std::int32_t u, std::int32_t v) constexpr noexcept { return i64(u) * i64(v); };
+  return {T::from_raw(static_cast<S>(rsh(-(m(bx, q.x) + m(by, q.y) + m(bz, q.z)), n))),
+          T::from_raw(static_cast<S>(rsh(m(q.w, bx) + (m(by, q.z) - m(bz, q.y)), n))),
+          T::from_raw(static_cast<S>(rsh(m(q.w, by) + (m(bz, q.x) - m(bx, q.z)), n))),
+          T::from_raw(static_cast<S>(rsh(m(q.w, bz) + (m(bx, q.y) - m(by, q.x)), n)))};
 }
 
 // |q| <= 3/2, exactly on the raw integers (F <= 30 fraction bits): the domain of shoemake_pre_fixed.
@@ -798,7 +804,7 @@ using point_t = std::conditional_t<scalar_traits<T>::is_fixed, raw3, vec3<T>>;
 template <typename T>
 using rot_t = std::conditional_t<scalar_traits<T>::is_fixed, rawq, quat<T>>;
 template <typename T>
-using pre_t = std::conditional_t<scalar_traits<T>::is_fixed, pre32, quat<T>>;
+using pre_t = std::conditional_t<scalar_traits<T>::is_fixed, pre30, quat<T>>;
 
 template <typename T>
 constexpr pre_t<T> shoemake_pre(const point_t<T>& a, const quat<T>& q) noexcept {

@@ -2,5 +2,5 @@
 #pragma once
 #include <cstdint>
 namespace arcball_golden {
-constexpr std::uint64_t reports = 0x1352ddf4aede39f0ull;
+constexpr std::uint64_t reports = 0xf90fccb3b404663dull;
 }
