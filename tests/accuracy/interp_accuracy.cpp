@@ -175,17 +175,22 @@ void matrix_rows() {
         }
         a(ii, j) = T(s);
       }
+    // |R S - x| of a decomposition p of x, in units.
+    auto rs_error = [](const polar_decomposition<T>& p, const mat3<T>& x) {
+      const mat3<T> rs = p.rotation * p.stretch;
+      ld e = 0;
+      for (int k = 0; k < 9; ++k) e = std::fmax(e, std::fabs(L(rs.m[k]) - L(x.m[k])));
+      return e / unit<T>();
+    };
     // |R S - A| of the Newton result pn, |R - R_exact| of it and of the SVD result pv, in units, into the three stats.
     auto record = [&](const polar_decomposition<T>& pn, const polar_decomposition<T>& pv, stat& rs_s, stat& r_s,
                       stat& svd_s) {
-      const mat3<T> rs = pn.rotation * pn.stretch;
-      ld e_rs = 0, e_r = 0, e_s = 0;
+      ld e_r = 0, e_s = 0;
       for (int k = 0; k < 9; ++k) {
-        e_rs = std::fmax(e_rs, std::fabs(L(rs.m[k]) - L(a.m[k])));
         e_r = std::fmax(e_r, std::fabs(L(pn.rotation.m[k]) - rq.m[k]));
         e_s = std::fmax(e_s, std::fabs(L(pv.rotation.m[k]) - rq.m[k]));
       }
-      rs_s.add(e_rs / unit<T>());
+      rs_s.add(rs_error(pn, a));
       r_s.add(e_r / unit<T>());
       svd_s.add(e_s / unit<T>());
     };
@@ -195,14 +200,8 @@ void matrix_rows() {
     // |R S - A J| of the reflection case (status not_rotation, S with one negative eigenvalue).
     mat3<T> aj = a;
     for (std::size_t k = 0; k < 3; ++k) aj(k, 1) = -aj(k, 1);
-    auto record_reflection = [&](const polar_decomposition<T>& p, stat& st) {
-      const mat3<T> rs = p.rotation * p.stretch;
-      ld e = 0;
-      for (int k = 0; k < 9; ++k) e = std::fmax(e, std::fabs(L(rs.m[k]) - L(aj.m[k])));
-      st.add(e / unit<T>());
-    };
-    record_reflection(polar(aj), refl_rs);
-    if constexpr (std::is_same<T, float>::value) record_reflection(detail::polar_in<T>(aj, true), fw_refl_rs);
+    refl_rs.add(rs_error(polar(aj), aj));
+    if constexpr (std::is_same<T, float>::value) fw_refl_rs.add(rs_error(detail::polar_in<T>(aj, true), aj));
     // look_at.
     const ld e[3] = {r.uni(-10, 10), r.uni(-10, 10), r.uni(-10, 10)}, c[3] = {r.uni(-10, 10), r.uni(-10, 10),
                                                                               r.uni(-10, 10)};

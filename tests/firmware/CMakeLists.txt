@@ -14,13 +14,13 @@ if(NOT QORIENT_FIRMWARE)
   target_compile_options(qorient_fw_groups_host PRIVATE ${QORIENT_WARNINGS})
   add_test(NAME fw_groups_host COMMAND qorient_fw_groups_host)
   set_tests_properties(fw_groups_host PROPERTIES LABELS "firmware" FAIL_REGULAR_EXPRESSION "MISMATCH|FAIL")
-  # The example firmware (platform/firmware/arcball-controller), on the host.
   add_executable(qorient_fw_float_host float_selftest.cpp)
   target_link_libraries(qorient_fw_float_host PRIVATE qorient::qorient)
   target_compile_options(qorient_fw_float_host PRIVATE ${QORIENT_WARNINGS})
   add_test(NAME fw_float_host COMMAND qorient_fw_float_host)
   set_tests_properties(fw_float_host PROPERTIES LABELS "firmware" FAIL_REGULAR_EXPRESSION "MISMATCH|FAIL"
     PASS_REGULAR_EXPRESSION " 0 failed")
+  # The example firmware (platform/firmware/arcball-controller), on the host.
   add_executable(qorient_fw_arcball_host ${fw_example}/main.cpp)
   target_include_directories(qorient_fw_arcball_host PRIVATE ${fw_dir} ${fw_example} ${PROJECT_SOURCE_DIR}/platform/include)
   target_link_libraries(qorient_fw_arcball_host PRIVATE qorient::qorient)

@@ -122,7 +122,7 @@ void g_slerp(sink& s) {
     s.quat(nlerp(a, b, t));
   }
 }
-// polar / polar_svd: R |R - R_exact| 0.48 (host) + 1.34 / 2.31 (in float), S via |R S - A| 2 + 4: 8 ULP(1).
+// polar / polar_svd: R |R - R_exact| 0.48 (host) + 1.34 / 2.3 (in float), S via |R S - A| 2 + 4: 8 ULP(1).
 void g_polar(sink& s) {
   for (int i = 0; i < 24; ++i) {
     const quatf q = unit_quat(), k = unit_quat();

@@ -218,6 +218,11 @@ TEST(PolarFloat, NonFiniteInputIsReported) {
 qorient::polar_decomposition<float> polar_in_float(const qorient::mat3f& a, bool newton) {
   return qorient::detail::polar_in<float>(a, newton);
 }
+// polar (newton) or polar_svd: the public functions, in the shape of polar_in_float.
+template <typename T>
+qorient::polar_decomposition<T> polar_public(const mat3<T>& a, bool newton) {
+  return newton ? qorient::polar(a) : qorient::polar_svd(a);
+}
 
 TEST(PolarFloatComputingInFloat, NewtonAndSvdAgreeReconstructAAndReflect) {
   rng r(41);
@@ -249,9 +254,9 @@ TEST(PolarFloatComputingInFloat, NewtonAndSvdAgreeReconstructAAndReflect) {
   }
 }
 
-// A 2^k changes S to 2^k S exactly (to 1 ULP where 2^k S is subnormal) and leaves R and the status (the decomposition scales A to [1, 2) first): at
-// scales where determinants and A^T A would leave the format (double 1e100 gave NaN before), and for float
-// computing in float (A ~ 1e13 lost the Newton path).
+// A 2^k changes S to 2^k S exactly (to 1 ULP where 2^k S is subnormal) and leaves R and the status (the
+// decomposition scales A to [1, 2) first): at scales where determinants and A^T A would leave the format (double
+// 1e100 gave NaN before), and for float computing in float (A ~ 1e13 lost the Newton path).
 template <typename T, typename F>
 void check_scales(F decompose, const int (&ks)[6]) {
   rng r(47);
@@ -285,10 +290,8 @@ void check_scales(F decompose, const int (&ks)[6]) {
   }
 }
 TEST(PolarScale, ExtremeScalesScaleOnlyTheStretch) {
-  check_scales<double>([](const qorient::mat3d& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); },
-                       {-1000, -400, -60, 60, 400, 1000});
-  check_scales<float>([](const qorient::mat3f& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); },
-                      {-120, -60, -20, 20, 60, 120});
+  check_scales<double>(polar_public<double>, {-1000, -400, -60, 60, 400, 1000});
+  check_scales<float>(polar_public<float>, {-120, -60, -20, 20, 60, 120});
   check_scales<float>(polar_in_float, {-120, -60, -20, 20, 60, 120});
 }
 // |A|_2 beyond the format: S is not representable: not_finite, R = S = I (never inf or NaN in a factor).
@@ -330,6 +333,16 @@ void check_exact_symmetry(F decompose) {
     }
   }
 }
+TEST(PolarSymmetry, StretchIsExactlySymmetric) {
+  check_exact_symmetry<float>(polar_public<float>);
+  check_exact_symmetry<float>(polar_in_float);
+  check_exact_symmetry<double>(polar_public<double>);
+  using qorient::q16_16, qorient::q2_30, qorient::q2_14;
+  check_exact_symmetry<q16_16>(polar_public<q16_16>);
+  check_exact_symmetry<q2_30>(polar_public<q2_30>);
+  check_exact_symmetry<q2_14>(polar_public<q2_14>);
+}
+
 // Float's Jacobi rotation from square roots (detail::jacobi_root_rotation, the decompositions computing in float):
 // unit (c, s), zeroing the 2x2 block's off-diagonal entry to rounding, the angle of the atan2 route (in double), at
 // scales from 2^-120 to 2^120 (its power-of-two scaling), at app == aqq (z = pi/4); and subnormal blocks, where
@@ -364,15 +377,6 @@ TEST(PolarJacobi, FloatRootRotationZeroesTheBlockAtEveryScale) {
     const qorient::sin_cos<float> g = qorient::detail::jacobi_angle(fp, fq, fo);
     ASSERT_LE(std::fabs(double(g.cos) * g.cos + double(g.sin) * g.sin - 1), 2 * double(unit<float>()));
   }
-}
-TEST(PolarSymmetry, StretchIsExactlySymmetric) {
-  check_exact_symmetry<float>([](const qorient::mat3f& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); });
-  check_exact_symmetry<float>(polar_in_float);
-  check_exact_symmetry<double>([](const qorient::mat3d& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); });
-  using qorient::q16_16, qorient::q2_30, qorient::q2_14;
-  check_exact_symmetry<q16_16>([](const mat3<q16_16>& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); });
-  check_exact_symmetry<q2_30>([](const mat3<q2_30>& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); });
-  check_exact_symmetry<q2_14>([](const mat3<q2_14>& a, bool n) { return n ? qorient::polar(a) : qorient::polar_svd(a); });
 }
 
 TYPED_TEST(Polar, InterpolateAffineReproducesEndpoints) {

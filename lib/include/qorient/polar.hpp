@@ -79,7 +79,6 @@ constexpr void set_col(mat3<T>& m, std::size_t c, const vec3<T>& x) noexcept {
   m.m[3 * c + 1] = x.y;
   m.m[3 * c + 2] = x.z;
 }
-// Column k of c = column i x column j of a (c may be a).
 // cross(m column i, m column j), one component at a time, and det a = a0 . (a1 x a2) from it: the same sums as
 // cross() and determinant(), in smaller frames.
 template <typename T>
@@ -91,6 +90,7 @@ QORIENT_DETAIL_M0_NOINLINE constexpr vec3<T> cross_of(const mat3<T>& m, std::siz
   const vec3<T> a = m.col(i), b = m.col(j);
   return {dp2_of(a.y, b.z, a.z, b.y), dp2_of(a.z, b.x, a.x, b.z), dp2_of(a.x, b.y, a.y, b.x)};
 }
+// Column k of c = column i x column j of a (c may be a).
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr void cross_cols(const mat3<T>& a, std::size_t i, std::size_t j, mat3<T>& c,
                                                      std::size_t k) noexcept {

@@ -448,11 +448,6 @@ constexpr void slerp_float_into(const quat<float>& qa, const quat<float>& qb, fl
   slerpf::sincos_far(far);
   slerp_float_general(qa, qb, t, shortest, far, out);
 }
-constexpr quat<float> slerp_float(const quat<float>& qa, const quat<float>& qb, float t, bool shortest) noexcept {
-  quat<float> r{};
-  slerp_float_into(qa, qb, t, shortest, r);
-  return r;
-}
 
 // Both ends normalised (zero: identity), the second flipped onto the requested arc (a stage: see arc_halves_of).
 template <typename T>
@@ -480,7 +475,9 @@ constexpr void slerp_in_place(quat<T> (&q)[2], T t, bool shortest) noexcept {
 template <typename T>
 constexpr quat<T> slerp_impl(const quat<T>& a, const quat<T>& b, T t, bool shortest) noexcept {
   if constexpr (std::is_same<T, float>::value) {
-    return slerp_float(a, b, t, shortest);
+    quat<float> r{};
+    slerp_float_into(a, b, t, shortest, r);
+    return r;
   } else {
     quat<T> ends[2] = {a, b};
     slerp_in_place(ends, t, shortest);

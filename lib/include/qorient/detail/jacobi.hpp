@@ -15,11 +15,10 @@
 namespace qorient {
 namespace detail {
 
-// sincos(z) for |z| <= pi/4 (double): half_sincos's results without its large-angle path; out of line on
-// ARMv6-M, beside the angle's atan2 rather than above it.
+// sincos(z) for |z| <= pi/4 (double): out of line on ARMv6-M, beside the angle's atan2 rather than above it.
 template <typename T>
 QORIENT_DETAIL_M0_NOINLINE constexpr sin_cos<T> jacobi_sincos(T z) noexcept {
-  return sincos_bounded(z);
+  return sincos(z);
 }
 // float: the same rotation from square roots, no trigonometry: cos 2z = |d| / h, sin 2z = sign(d) a_pq / h with
 // h = hypot(d, a_pq), then cos z = sqrt((1 + cos 2z) / 2) >= 1/sqrt(2) and sin z = sin 2z / (2 cos z). d and a_pq
@@ -150,8 +149,8 @@ QORIENT_DETAIL_M0_NOINLINE constexpr bool jacobi_rotate(M& a, V& v, unsigned p, 
   return true;
 }
 
-// Diagonalises the symmetric a (T[N][N], or a mat3 for N = 3; v likewise) in place (eigenvalues on the diagonal, unsorted) and
-// writes the eigenvectors as the columns of v (orthonormal to rounding). At most max_sweeps cyclic sweeps; returns
+// Diagonalises the symmetric a (T[N][N], or a mat3 for N = 3; v likewise) in place (eigenvalues on the diagonal,
+// unsorted) and writes the eigenvectors as the columns of v (orthonormal to rounding). At most max_sweeps cyclic sweeps; returns
 // the sweeps used. Fixed: every update is an exact two-term sum rounded once; the caller keeps entries (and
 // eigenvalues) in range.
 template <typename T, unsigned N, typename M, typename V>

@@ -198,11 +198,6 @@ constexpr u128 mul_wide(u64 a, u64 b) noexcept {
   const u64 mid = (p00 >> 32) + (p01 & 0xffffffffu) + (p10 & 0xffffffffu);
   return u128{p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32), (mid << 32) | (p00 & 0xffffffffu)};
 }
-// a * b for a < 2^128 / b (the caller guarantees no overflow).
-constexpr u128 mul_wide(u128 a, u64 b) noexcept {
-  const u128 lo = mul_wide(a.lo, b);
-  return u128{lo.hi + a.hi * b, lo.lo};
-}
 // a <= 2^n for n < 128.
 constexpr bool at_most_pow2(u128 a, unsigned n) noexcept {
   if (n >= 64) {
@@ -398,7 +393,8 @@ namespace detail {
 // a^2 x <= 2^n, exact. Out of line on ARMv6-M: its 128-bit products would share one stack frame with rsqrt's
 // estimate (and the bound is an exponent, not a 128-bit value in rsqrt's frame).
 QORIENT_DETAIL_M0_NOINLINE constexpr bool square_times_le(u64 a, u64 x, unsigned n) noexcept {
-  u128 p = mul_wide(a, a);  // then p x as mul_wide(u128, u64) forms it, in the same object
+  // a^2, then a^2 x < 2^128 in the same object: (a^2).lo x exactly, plus (a^2).hi x in the high word
+  u128 p = mul_wide(a, a);
   const u64 hx = p.hi * x;
   p = mul_wide(p.lo, x);
   p.hi += hx;

@@ -868,20 +868,14 @@ constexpr float cos_native(float x) noexcept {
   const float v = (q.n & 1) ? ksin_native(q.y, q.yy) : kcos_native<IntReduce>(q.y, q.yy);
   return flip_sign_f(v, ((q.n + 1) & 2) != 0);
 }
-// |x| <= 6144 (native_trig_max) only: sincos_native without the path beyond, whose double reduction is the deepest
-// stack of the float functions on Cortex-M0+ (detail::sincos_bounded).
 template <bool IntReduce = native_int_reduce>
-QORIENT_DETAIL_FLT_INLINE constexpr sin_cos<float> sincos_native_in_domain(float x) noexcept {
+constexpr sin_cos<float> sincos_native(float x) noexcept {
   const std::uint32_t ax = to_bits(x) & 0x7fffffffu;
   if (ax < 0x39800000u) return {x, 1.0f};
+  if (ax > native_trig_max) return sincos_beyond_native(x);
   const reduced_ff q = reduce_sel<IntReduce>(x);
   const float s = ksin_native(q.y, q.yy), c = kcos_native<IntReduce>(q.y, q.yy);
   return {flip_sign_f((q.n & 1) ? c : s, (q.n & 2) != 0), flip_sign_f((q.n & 1) ? s : c, ((q.n + 1) & 2) != 0)};
-}
-template <bool IntReduce = native_int_reduce>
-constexpr sin_cos<float> sincos_native(float x) noexcept {
-  if ((to_bits(x) & 0x7fffffffu) > native_trig_max) return sincos_beyond_native(x);
-  return sincos_native_in_domain<IntReduce>(x);
 }
 
 // atan(j/32), j = 8..32, as hi + lo.
@@ -1156,17 +1150,6 @@ constexpr sin_cos<float> sincos(float x) noexcept {
   return detail::flt::sincos_dbl(x);
 #endif
 }
-namespace detail {
-// sincos(x) for |x| <= pi/4 (the Jacobi half-angles), the same results; on QORIENT_DETAIL_FLOAT_NATIVE targets
-// without sincos's large-argument path, which such angles never take.
-constexpr sin_cos<float> sincos_bounded(float x) noexcept {
-#if defined(QORIENT_DETAIL_FLOAT_NATIVE)
-  return flt::sincos_native_in_domain(x);
-#else
-  return sincos(x);
-#endif
-}
-}  // namespace detail
 
 constexpr double sin(double x) noexcept {
   using namespace detail::flt;
@@ -1193,9 +1176,6 @@ constexpr sin_cos<double> sincos(double x) noexcept {
   const reduced q = reduce(x);
   return {sin_from(q), cos_from(q)};
 }
-namespace detail {
-constexpr sin_cos<double> sincos_bounded(double x) noexcept { return sincos(x); }
-}  // namespace detail
 
 // ---- atan2, asin, acos -------------------------------------------------------------------------------------------
 // atan2(y, x) in [-pi, pi]; special values as C99 Annex F: atan2(+-0, +0) == +-0, atan2(+-0, -0) == +-pi,
